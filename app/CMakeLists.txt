@@ -1,0 +1,9 @@
+# The command-line tool (core only) and the desktop application.
+add_executable(dexplan-cli
+    cli/main.cpp)
+dexplan_target(dexplan-cli)
+target_link_libraries(dexplan-cli PRIVATE dexplan_core)
+
+if(DEXPLAN_BUILD_GUI)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/gui/sources.cmake)
+endif()

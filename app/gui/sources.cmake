@@ -1,0 +1,1 @@
+# The desktop application's sources (added once the widgets library exists).

@@ -1,0 +1,3 @@
+list(APPEND DEXPLAN_CORE_SOURCES
+    ${CMAKE_CURRENT_LIST_DIR}/error.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/stop_condition.cpp)

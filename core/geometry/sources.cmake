@@ -1,0 +1,3 @@
+list(APPEND DEXPLAN_CORE_SOURCES
+    ${CMAKE_CURRENT_LIST_DIR}/pose.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/triangle_mesh.cpp)

@@ -1,0 +1,2 @@
+list(APPEND DEXPLAN_CORE_SOURCES
+    ${CMAKE_CURRENT_LIST_DIR}/mesh_loader.cpp)

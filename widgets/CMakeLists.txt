@@ -1,0 +1,1 @@
+# dexplan_widgets: everything Qt Widgets and Coin3D.
