@@ -1,0 +1,4 @@
+# Tests of widgets/jobs, widgets/results and widgets/plots.
+set(_results_tests ${CMAKE_CURRENT_LIST_DIR}/results)
+dexplan_add_test(tst_result_models SOURCES ${_results_tests}/tst_result_models.cpp ${_results_tests}/sample_result.h
+    LIBS dexplan_widgets LABELS widgets)
