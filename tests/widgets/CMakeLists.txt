@@ -1,1 +1,6 @@
-# Tests of the widgets library.
+# Tests of the widgets library and the desktop application. Viewer and screenshot tests need
+# real GL and run under Xvfb; the others run on the offscreen platform.
+dexplan_add_test(tst_viewport SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/viewer/tst_viewport.cpp
+                 LIBS dexplan_widgets LABELS widgets XVFB)
+
+include(${CMAKE_CURRENT_LIST_DIR}/results.cmake OPTIONAL)

@@ -1,0 +1,3 @@
+list(APPEND DEXPLAN_WIDGETS_SOURCES
+    ${CMAKE_CURRENT_LIST_DIR}/coin_init.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/viewport.cpp)
