@@ -2,3 +2,7 @@
 set(_results_tests ${CMAKE_CURRENT_LIST_DIR}/results)
 dexplan_add_test(tst_result_models SOURCES ${_results_tests}/tst_result_models.cpp ${_results_tests}/sample_result.h
     LIBS dexplan_widgets LABELS widgets)
+dexplan_add_test(tst_heat_map_widget SOURCES ${_results_tests}/tst_heat_map_widget.cpp ${_results_tests}/sample_result.h
+    LIBS dexplan_widgets LABELS widgets)
+dexplan_add_test(tst_penalty_chart_widget SOURCES ${_results_tests}/tst_penalty_chart_widget.cpp ${_results_tests}/sample_result.h
+    LIBS dexplan_widgets LABELS widgets)
