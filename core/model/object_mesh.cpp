@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
+#include <set>
 #include <unordered_map>
 
 namespace dexplan {
@@ -151,12 +152,20 @@ TriangleMesh weldVertices(const TriangleMesh& mesh, double tolerance, MeshRepair
 
     const double diagonal = mesh.bounds().isEmpty() ? 0.0 : mesh.bounds().diagonal().norm();
     const double minArea = 1e-14 * diagonal * diagonal;
-    std::size_t degenerate = 0;
+    std::size_t degenerate = 0, duplicate = 0;
+    std::set<std::array<int, 3>> seen;
     for (const Eigen::Vector3i& t : mesh.triangles) {
         const Eigen::Vector3i r(remap[static_cast<std::size_t>(t[0])], remap[static_cast<std::size_t>(t[1])],
                                 remap[static_cast<std::size_t>(t[2])]);
         if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2] || triangleArea(out, r) <= minArea) {
             ++degenerate;
+            continue;
+        }
+        // The same triangle twice (either winding) is one surface, listed again.
+        std::array<int, 3> key{r[0], r[1], r[2]};
+        std::sort(key.begin(), key.end());
+        if (!seen.insert(key).second) {
+            ++duplicate;
             continue;
         }
         out.triangles.push_back(r);
@@ -179,6 +188,7 @@ TriangleMesh weldVertices(const TriangleMesh& mesh, double tolerance, MeshRepair
     if (report) {
         report->weldedVertices = welded;
         report->degenerateTriangles = degenerate;
+        report->duplicateTriangles = duplicate;
     }
     return compact;
 }

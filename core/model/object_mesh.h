@@ -11,6 +11,7 @@ namespace dexplan {
 struct MeshRepairReport {
     std::size_t weldedVertices = 0;      ///< vertices merged because they sat at the same position
     std::size_t degenerateTriangles = 0; ///< triangles of (nearly) zero area, removed
+    std::size_t duplicateTriangles = 0;  ///< triangles listed again (same three vertices, either winding), removed
     std::size_t flippedTriangles = 0;    ///< triangles whose winding was reversed by orientOutward()
     std::size_t openEdges = 0;           ///< edges not shared by exactly two triangles afterwards
     std::size_t pieces = 0;              ///< connected pieces (across edges shared by two triangles)
@@ -22,8 +23,9 @@ struct MeshRepairReport {
 };
 
 /// Merges vertices whose coordinates agree within `tolerance` (m) — seams of textured meshes split
-/// vertices that share a position — and drops triangles that become degenerate or have (nearly)
-/// zero area. Deterministic: the first vertex of each cluster keeps its position.
+/// vertices that share a position — and drops triangles that become degenerate, have (nearly)
+/// zero area or repeat an earlier triangle, and vertices no triangle uses. Deterministic: the first
+/// vertex of each cluster keeps its position.
 TriangleMesh weldVertices(const TriangleMesh& mesh, double tolerance, MeshRepairReport* report = nullptr);
 
 /// Makes the winding consistent and outward, in place: across every edge shared by exactly two
