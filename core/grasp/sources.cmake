@@ -1,5 +1,6 @@
 list(APPEND DEXPLAN_CORE_SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/contact.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/contact_forces.cpp
     ${CMAKE_CURRENT_LIST_DIR}/grasp_quality.cpp
     ${CMAKE_CURRENT_LIST_DIR}/wrench_hull.cpp)
 # Qhull 2020.2's C++ headers use template-id constructors, which C++20 removed: the one file that
