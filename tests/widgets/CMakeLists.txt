@@ -2,5 +2,7 @@
 # real GL and run under Xvfb; the others run on the offscreen platform.
 dexplan_add_test(tst_viewport SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/viewer/tst_viewport.cpp
                  LIBS dexplan_widgets LABELS widgets XVFB)
+dexplan_add_test(tst_hand_scene SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/viewer/tst_hand_scene.cpp
+                 LIBS dexplan_widgets LABELS widgets)
 
 include(${CMAKE_CURRENT_LIST_DIR}/results.cmake OPTIONAL)

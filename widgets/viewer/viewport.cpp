@@ -11,6 +11,7 @@
 #include <Inventor/actions/SoGetBoundingBoxAction.h>
 #include <Inventor/actions/SoHandleEventAction.h>
 #include <Inventor/actions/SoRayPickAction.h>
+#include <Inventor/details/SoPointDetail.h>
 #include <Inventor/elements/SoGLCacheContextElement.h>
 #include <Inventor/events/SoLocation2Event.h>
 #include <Inventor/events/SoMouseButtonEvent.h>
@@ -330,6 +331,8 @@ std::optional<PickHit> Viewport::pickAt(const QPoint& position)
     if (n.length() > 0)
         n.normalize();
     result.normal = toQt(n);
+    if (const SoDetail* detail = hit->getDetail(); detail && detail->isOfType(SoPointDetail::getClassTypeId()))
+        result.index = static_cast<const SoPointDetail*>(detail)->getCoordinateIndex();
     if (const SoPath* path = hit->getPath()) {
         for (int i = path->getLength() - 1; i >= 0; --i) {
             const SbName name = path->getNode(i)->getName();
@@ -549,7 +552,7 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event)
     if (!click)
         return;
     if (const auto hit = pickAt(position))
-        emit picked(hit->point, hit->normal, hit->tag, event->modifiers());
+        emit picked(*hit, event->modifiers());
     else
         emit pickedNothing(worldAt(position), event->modifiers());
 }

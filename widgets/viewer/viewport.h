@@ -21,6 +21,7 @@ struct PickHit {
     QVector3D point;   ///< hit point in world coordinates (the hand frame H), m
     QVector3D normal;  ///< unit surface normal there, world coordinates
     QString tag;       ///< name of the innermost named node on the path ("" if none)
+    int index = -1;    ///< the point's index in a point set that was hit, else -1
 };
 
 /// A Coin3D scene in a QOpenGLWidget: orbit (left drag), pan (middle drag or shift + left drag),
@@ -76,7 +77,7 @@ public:
 
 signals:
     /// A click (press and release without dragging) on something in the scene.
-    void picked(QVector3D point, QVector3D normal, QString tag, Qt::KeyboardModifiers modifiers);
+    void picked(const dexplan::ui::PickHit& hit, Qt::KeyboardModifiers modifiers);
     /// A click on empty background, with the point on the plane of worldAt().
     void pickedNothing(QVector3D pointOnPlane, Qt::KeyboardModifiers modifiers);
     /// The pointer moved (no button held); point as in worldAt(), tag of what is under it.
@@ -119,3 +120,5 @@ private:
 };
 
 } // namespace dexplan::ui
+
+Q_DECLARE_METATYPE(dexplan::ui::PickHit)

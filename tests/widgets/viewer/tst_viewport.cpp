@@ -184,7 +184,7 @@ void TestViewport::clickEmitsPicked()
     sendMouse(m_viewport, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
     sendMouse(m_viewport, QEvent::MouseButtonRelease, centre, Qt::LeftButton, Qt::NoButton);
     QCOMPARE(hits.count(), 1);
-    QCOMPARE(hits.at(0).at(2).toString(), QStringLiteral("cube"));
+    QCOMPARE(hits.at(0).at(0).value<dexplan::ui::PickHit>().tag, QStringLiteral("cube"));
     sendMouse(m_viewport, QEvent::MouseButtonPress, QPoint(2, 2), Qt::LeftButton, Qt::LeftButton);
     sendMouse(m_viewport, QEvent::MouseButtonRelease, QPoint(2, 2), Qt::LeftButton, Qt::NoButton);
     QCOMPARE(misses.count(), 1);
