@@ -54,8 +54,9 @@ ForceSolution solveMinNormForces(const ForceProblem& problem);
 
 /// f inside the linearised friction cones (f_i = Σ α_il e_il, α ≥ 0), G f = −w_ext, minimising the largest torque
 /// ratio max_ij |τ_ij|/τmax_ij — an LP solved with Clp (quiet: no printing). Not solved when infeasible.
-/// Among distributions with that ratio (within 1e-7 relative), the one with the least Σ α_il (total force along the
-/// edges) is returned; without torque limits only Σ α_il is minimised. Thread-safe: one Clp model per call.
+/// Among distributions with that ratio (within 1e-7 relative) the one with the least Σ_i max_j |τ_ij|/τmax_ij (P_τ)
+/// is returned, ties going to the least Σ α_il; without torque limits only Σ α_il (the force along the edges) is
+/// minimised. Thread-safe: one Clp model per call.
 ForceSolution solveFrictionForces(const ForceProblem& problem);
 
 } // namespace dexplan
