@@ -31,6 +31,8 @@ find_package(urdfdom REQUIRED)
 find_package(Qhull 8 REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# GCC 12 has no std::format; fmt provides the same formatting.
+find_package(fmt 9 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 

@@ -10,7 +10,7 @@ add_library(dexplan::core ALIAS dexplan_core)
 dexplan_target(dexplan_core)
 target_include_directories(dexplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(dexplan_core
-    PUBLIC Eigen3::Eigen fcl
+    PUBLIC Eigen3::Eigen fcl fmt::fmt
     PRIVATE assimp::assimp urdfdom::urdfdom_model Qhull::qhullcpp Qhull::qhull_r
             nanoflann::nanoflann nlohmann_json::nlohmann_json PkgConfig::CLP)
 find_package(Threads REQUIRED)

@@ -89,6 +89,7 @@ struct CandidateResult {
 
 /// One sampled start pose.
 struct StartPoseResult {
+    int index = -1;                    ///< index of the pose in the whole (unsharded) start region
     Pose X_HO = Pose::Identity();
     Vec3 position = Vec3::Zero();      ///< m, in H
     Vec3 rpy = Vec3::Zero();           ///< rad
@@ -99,6 +100,10 @@ struct StartPoseResult {
     int bestCandidate = -1;            ///< index into PlanResult::candidates, -1 if none
     int validCandidates = 0;
     int evaluatedCandidates = 0;
+    bool evaluated = false;            ///< false if the run stopped before this pose
+    Rejection rejection = Rejection::None; ///< without a valid candidate: why the candidate that got furthest failed
+    int rejectedAtVia = -1;
+    std::string detail;
 };
 
 /// Everything a planning run produced.
@@ -113,6 +118,7 @@ struct PlanResult {
     double lambdaQ = 0.0, lambdaA = 0.0;
     std::string forceModel;
     int viaPoints = 0;
+    int topK = 0;                      ///< candidates reported overall besides the best per pose
     std::vector<std::string> fingers;
     double maxQuality = 0.0;           ///< max Q_g over every grasp evaluated in the run
     double elapsedSeconds = 0.0;
@@ -125,6 +131,7 @@ struct PlanResult {
     std::vector<CandidateResult> candidates;  ///< Problem 1: all; 2 and 3: best per pose + top K, ranked
     std::vector<std::string> warnings;
     std::string shard;                 ///< "K/N" when this is one slice of a split run
+    long long totalStartPoses = 0;     ///< poses in the whole start region (all shards)
     int bestPose = -1;                 ///< index of the start pose with the lowest P, -1 if none valid
 };
 

@@ -18,7 +18,7 @@ Expected<void> writeResult(const PlanResult& result, const std::filesystem::path
 /// The start-pose table as CSV: one row per pose (position, rpy in degrees, set, best P, best grasp).
 std::string startPosesToCsv(const PlanResult& result);
 
-/// Combines the slices of a split run into exactly the result one run gives.
-Expected<PlanResult> mergeResults(const std::vector<PlanResult>& shards, int topK);
+/// Combines the slices of a split run into exactly the result one run gives (topK < 0: the slices' own).
+Expected<PlanResult> mergeResults(const std::vector<PlanResult>& shards, int topK = -1);
 
 } // namespace dexplan

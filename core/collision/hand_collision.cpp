@@ -1,0 +1,227 @@
+#include "core/collision/hand_collision.h"
+
+#include "core/kinematics/finger_kinematics.h"
+#include "core/model/hand_model.h"
+
+#include <fcl/fcl.h>
+
+#include <set>
+#include <utility>
+
+namespace dexplan {
+
+namespace {
+
+using Geometry = fcl::CollisionGeometryd;
+
+struct Part {
+    std::shared_ptr<Geometry> geometry;
+    Pose X_LS = Pose::Identity();
+};
+
+struct Body {
+    std::string link;
+    int finger = -1;
+    int chainIndex = -1; // -1: fixed in H (palm or a finger's base)
+    bool isTip = false;
+    Pose X_HL_fixed = Pose::Identity();
+    std::vector<Part> parts;
+};
+
+std::shared_ptr<Geometry> makeGeometry(const Shape& shape)
+{
+    switch (shape.kind) {
+    case ShapeKind::Box:
+        return std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
+    case ShapeKind::Cylinder:
+        return std::make_shared<fcl::Cylinderd>(shape.size.x(), shape.size.y());
+    case ShapeKind::Sphere:
+        return std::make_shared<fcl::Sphered>(shape.size.x());
+    case ShapeKind::Mesh: {
+        if (!shape.mesh || shape.mesh->empty())
+            return nullptr;
+        auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+        std::vector<fcl::Vector3d> vertices(shape.mesh->vertices.begin(), shape.mesh->vertices.end());
+        std::vector<fcl::Triangle> triangles;
+        triangles.reserve(shape.mesh->triangles.size());
+        for (const Eigen::Vector3i& t : shape.mesh->triangles)
+            triangles.emplace_back(t[0], t[1], t[2]);
+        model->beginModel();
+        model->addSubModel(vertices, triangles);
+        model->endModel();
+        return model;
+    }
+    }
+    return nullptr;
+}
+
+Pose bodyPose(const Body& body, std::span<const Pose> X_HL)
+{
+    if (body.chainIndex < 0)
+        return body.X_HL_fixed;
+    return X_HL[static_cast<std::size_t>(body.chainIndex)];
+}
+
+bool collide(const Part& a, const Pose& X_HA, const Geometry& b, const Pose& X_HB_geom,
+             fcl::CollisionResultd* contacts = nullptr, std::size_t maxContacts = 1)
+{
+    fcl::CollisionRequestd request(maxContacts, contacts != nullptr);
+    fcl::CollisionResultd local;
+    fcl::CollisionResultd& result = contacts ? *contacts : local;
+    fcl::collide(a.geometry.get(), X_HA * a.X_LS, &b, X_HB_geom, request, result);
+    return result.isCollision();
+}
+
+} // namespace
+
+struct HandCollisionModel::Impl {
+    std::vector<Body> bodies;
+    std::vector<std::vector<int>> fingerBodies; // indices into bodies, per finger (finger links only)
+    std::vector<int> palmBodies;
+    std::set<std::pair<int, int>> disabled;     // body index pairs, smaller first
+};
+
+HandCollisionModel::HandCollisionModel()
+    : m(std::make_unique<Impl>())
+{
+}
+HandCollisionModel::HandCollisionModel(HandCollisionModel&&) noexcept = default;
+HandCollisionModel& HandCollisionModel::operator=(HandCollisionModel&&) noexcept = default;
+HandCollisionModel::~HandCollisionModel() = default;
+
+HandCollisionModel HandCollisionModel::build(const HandModel& hand)
+{
+    HandCollisionModel model;
+    Impl& d = *model.m;
+    const auto fingers = hand.fingers();
+    d.fingerBodies.resize(fingers.size());
+    for (const LinkBody& lb : hand.bodies()) {
+        Body body;
+        body.link = lb.link;
+        body.finger = lb.finger;
+        body.chainIndex = lb.chainIndex;
+        body.X_HL_fixed = lb.X_HL_fixed;
+        for (const Shape& shape : lb.collision) {
+            if (auto g = makeGeometry(shape))
+                body.parts.push_back({std::move(g), shape.X_LS});
+        }
+        if (body.parts.empty())
+            continue;
+        if (lb.finger >= 0) {
+            const Finger& f = fingers[static_cast<std::size_t>(lb.finger)];
+            body.isTip = lb.link == f.tipLink;
+            if (lb.chainIndex < 0) {
+                // A finger's base link is fixed in H: treat it as palm.
+                body.finger = -1;
+            }
+        }
+        const int index = static_cast<int>(d.bodies.size());
+        if (body.finger >= 0)
+            d.fingerBodies[static_cast<std::size_t>(body.finger)].push_back(index);
+        else
+            d.palmBodies.push_back(index);
+        d.bodies.push_back(std::move(body));
+    }
+
+    // Reference pose: every finger at the middle of its ranges.
+    std::vector<std::vector<Pose>> poses;
+    for (const Finger& f : fingers)
+        poses.push_back(linkPoses(f, f.middle()));
+    for (std::size_t fa = 0; fa < fingers.size(); ++fa) {
+        for (std::size_t fb = fa + 1; fb < fingers.size(); ++fb) {
+            for (int ia : d.fingerBodies[fa]) {
+                for (int ib : d.fingerBodies[fb]) {
+                    const Body& a = d.bodies[static_cast<std::size_t>(ia)];
+                    const Body& b = d.bodies[static_cast<std::size_t>(ib)];
+                    const Pose Xa = bodyPose(a, poses[fa]);
+                    const Pose Xb = bodyPose(b, poses[fb]);
+                    bool touching = false;
+                    for (const Part& pa : a.parts)
+                        for (const Part& pb : b.parts)
+                            touching = touching || collide(pa, Xa, *pb.geometry, Xb * pb.X_LS);
+                    if (touching)
+                        d.disabled.insert({ia, ib});
+                }
+            }
+        }
+    }
+    return model;
+}
+
+std::optional<std::string> HandCollisionModel::palmVsObject(const Geometry& object, const Pose& X_HO) const
+{
+    for (int i : m->palmBodies) {
+        const Body& body = m->bodies[static_cast<std::size_t>(i)];
+        for (const Part& part : body.parts) {
+            if (collide(part, body.X_HL_fixed, object, X_HO))
+                return body.link;
+        }
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> HandCollisionModel::fingerVsObject(int finger, std::span<const Pose> X_HL,
+                                                              const Geometry& object, const Pose& X_HO,
+                                                              const Vec3& tipCenter_H, double tipRadius,
+                                                              double tolerance) const
+{
+    const double allowed = 1.25 * tipRadius + tolerance;
+    for (int i : m->fingerBodies[static_cast<std::size_t>(finger)]) {
+        const Body& body = m->bodies[static_cast<std::size_t>(i)];
+        const Pose X = bodyPose(body, X_HL);
+        for (const Part& part : body.parts) {
+            if (!body.isTip) {
+                if (collide(part, X, object, X_HO))
+                    return body.link;
+                continue;
+            }
+            fcl::CollisionResultd result;
+            if (!collide(part, X, object, X_HO, &result, 16))
+                continue;
+            for (std::size_t c = 0; c < result.numContacts(); ++c) {
+                if ((result.getContact(c).pos - tipCenter_H).norm() > allowed)
+                    return body.link;
+            }
+        }
+    }
+    // The fingertip sphere, shrunk by the tolerance, must stay outside the object.
+    const double r = tipRadius - tolerance;
+    if (r > 0.0) {
+        const fcl::Sphered sphere(r);
+        Pose X_HC = Pose::Identity();
+        X_HC.translation() = tipCenter_H;
+        fcl::CollisionRequestd request;
+        fcl::CollisionResultd result;
+        fcl::collide(&sphere, X_HC, &object, X_HO, request, result);
+        if (result.isCollision())
+            return std::string("fingertip");
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> HandCollisionModel::fingerVsFinger(int fingerA, std::span<const Pose> X_HL_a, int fingerB,
+                                                              std::span<const Pose> X_HL_b) const
+{
+    for (int ia : m->fingerBodies[static_cast<std::size_t>(fingerA)]) {
+        const Body& a = m->bodies[static_cast<std::size_t>(ia)];
+        const Pose Xa = bodyPose(a, X_HL_a);
+        for (int ib : m->fingerBodies[static_cast<std::size_t>(fingerB)]) {
+            if (m->disabled.count({std::min(ia, ib), std::max(ia, ib)}))
+                continue;
+            const Body& b = m->bodies[static_cast<std::size_t>(ib)];
+            const Pose Xb = bodyPose(b, X_HL_b);
+            for (const Part& pa : a.parts)
+                for (const Part& pb : b.parts)
+                    if (collide(pa, Xa, *pb.geometry, Xb * pb.X_LS))
+                        return a.link + "/" + b.link;
+        }
+    }
+    return std::nullopt;
+}
+
+std::size_t HandCollisionModel::disabledPairCount() const
+{
+    return m->disabled.size();
+}
+
+} // namespace dexplan

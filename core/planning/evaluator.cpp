@@ -1,0 +1,299 @@
+#include "core/planning/evaluator.h"
+
+#include "core/grasp/contact_forces.h"
+#include "core/maps/workspace_map.h"
+#include "core/model/hand_model.h"
+#include "core/model/object_model.h"
+#include "core/model/task.h"
+
+#include <fcl/fcl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace dexplan {
+
+namespace {
+
+double angleBetween(const Vec3& a, const Vec3& b)
+{
+    return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+double jointLimitPenalty(const Finger& finger, const Eigen::VectorXd& q, double lambda)
+{
+    double p = 0.0;
+    for (int j = 0; j < finger.dofCount(); ++j) {
+        const FingerDof& dof = finger.dofs[static_cast<std::size_t>(j)];
+        p += std::exp(lambda * (dof.lower - q[j])) + std::exp(lambda * (q[j] - dof.upper));
+    }
+    return p;
+}
+
+/// Jacobian of the material point of the tip link at p_H: J = Jc − [p − c]× Jw.
+Eigen::MatrixXd contactJacobian(const FingertipState& tip, const Vec3& p_H)
+{
+    return tip.Jc - skew(p_H - tip.center) * tip.Jw;
+}
+
+} // namespace
+
+EvaluationSetup makeSetup(const LoadedTask& loaded, const HandMaps& maps)
+{
+    EvaluationSetup s;
+    s.loaded = &loaded;
+    s.maps = &maps;
+    const Task& task = *loaded.task;
+    const HandModel& hand = *loaded.hand;
+    s.collision = HandCollisionModel::build(hand);
+    int totalDofs = 0;
+    for (std::size_t slot = 0; slot < loaded.fingers.size(); ++slot) {
+        const int index = loaded.fingers[slot];
+        const Finger& f = hand.fingers()[static_cast<std::size_t>(index)];
+        s.fingers.push_back(&f);
+        s.fingerMaps.push_back(&maps.fingers()[slot]);
+        s.fingerIndices.push_back(index);
+        totalDofs += f.dofCount();
+    }
+    const double rho = task.torqueScale.value_or(loaded.object->maxRadius());
+    s.friction.mu = task.mu;
+    s.friction.planar = hand.planar();
+    s.friction.edges = s.friction.planar ? 2 : task.coneEdges;
+    s.friction.torqueScale = rho;
+    s.frictionForces = task.forceModel == ForceModel::Friction;
+    s.theta = std::atan(task.mu);
+    s.lambdaQ = task.lambdaQ;
+    s.lambdaA = task.lambdaA;
+    const double n = static_cast<double>(s.fingers.size());
+    s.wq = totalDofs > 0 ? 1.0 / totalDofs : 0.0;
+    s.wa = 1.0 / n;
+    s.wtau = 1.0 / n;
+    s.tolerance = task.collisionTolerance;
+    s.forceExt = task.externalForce(loaded.object->mass());
+    s.torqueExt = task.torqueExt;
+    const double rotationScale = std::max(loaded.object->maxRadius(), 1e-6);
+    s.via = interpolateMotion(task.waypoints, task.viaPoints, rotationScale);
+    return s;
+}
+
+int palmCollisionVia(const EvaluationSetup& setup, const Pose& X_HO_start, std::string* detail)
+{
+    const fcl::CollisionGeometryd& object = *setup.loaded->object->collisionGeometry();
+    for (int t = 0; t < setup.viaCount(); ++t) {
+        if (auto link = setup.collision.palmVsObject(object, applyMotion(X_HO_start, setup.via[static_cast<std::size_t>(t)]))) {
+            if (detail)
+                *detail = "palm link " + *link;
+            return t;
+        }
+    }
+    return -1;
+}
+
+FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO_start, const Vec3& p_O,
+                        const Vec3& n_O)
+{
+    const Finger& finger = *setup.fingers[static_cast<std::size_t>(slot)];
+    const FingerMap& map = *setup.fingerMaps[static_cast<std::size_t>(slot)];
+    const fcl::CollisionGeometryd& object = *setup.loaded->object->collisionGeometry();
+    const int nt = setup.viaCount();
+    FingerTrack track;
+    track.q.reserve(static_cast<std::size_t>(nt));
+    Eigen::VectorXd seed;
+    auto fail = [&](Rejection r, int t, std::string detail) {
+        track.rejection = r;
+        track.failedVia = t;
+        track.detail = std::move(detail);
+    };
+    for (int t = 0; t < nt; ++t) {
+        const Pose X_HO = applyMotion(X_HO_start, setup.via[static_cast<std::size_t>(t)]);
+        const Vec3 p_H = X_HO * p_O;
+        const Vec3 n_H = X_HO.linear() * n_O;
+        const Vec3 c_H = p_H - finger.tipRadius * n_H;
+
+        // Reach: the voxel map rules out what no configuration reaches; exact IK decides the rest.
+        if (t == 0) {
+            if (!map.reachable(c_H)) {
+                fail(Rejection::Unreachable, t, finger.name + ": contact outside the workspace");
+                return track;
+            }
+            const FeasibilitySample* nearest = map.nearest(c_H);
+            if (!nearest) {
+                fail(Rejection::Unreachable, t, finger.name + ": empty workspace map");
+                return track;
+            }
+            seed = nearest->q;
+        }
+        IkResult ik = solveFingertipIk(finger, c_H, seed);
+        ++track.ikSolves;
+        if (!ik.converged && t > 0 && map.reachable(c_H)) {
+            // The previous configuration may sit on the wrong side of a limit: retry from the map.
+            if (const FeasibilitySample* nearest = map.nearest(c_H)) {
+                ik = solveFingertipIk(finger, c_H, nearest->q);
+                ++track.ikSolves;
+            }
+        }
+        if (!ik.converged) {
+            fail(Rejection::Unreachable, t,
+                 fmt::format("{}: fingertip centre {:.3g} mm from the contact at the closest", finger.name,
+                             ik.error * 1e3));
+            return track;
+        }
+        seed = ik.q;
+        const FingertipState tip = fingertip(finger, ik.q);
+        const double beta = angleBetween(tip.padNormal, n_H);
+        const bool feasible = beta <= finger.contactAngle + setup.theta + 1e-12;
+        const std::vector<Pose> links = linkPoses(finger, ik.q);
+        const auto hit = setup.collision.fingerVsObject(setup.fingerIndices[static_cast<std::size_t>(slot)], links,
+                                                        object, X_HO, tip.center, finger.tipRadius, setup.tolerance);
+        if (t == 0) {
+            track.reachableAtStart = !hit.has_value();
+            track.feasibleAtStart = track.reachableAtStart && feasible;
+        }
+        if (!feasible) {
+            fail(Rejection::InfeasibleNormal, t,
+                 fmt::format("{}: normal {:.1f}° off the pad, more than γ + θ = {:.1f}°", finger.name,
+                             beta * 180.0 / M_PI, (finger.contactAngle + setup.theta) * 180.0 / M_PI));
+            return track;
+        }
+        if (hit) {
+            fail(Rejection::FingerCollision, t, finger.name + ": link " + *hit + " collides with the object");
+            return track;
+        }
+        track.q.push_back(ik.q);
+        track.beta.push_back(beta);
+        track.jointPenalty.push_back(jointLimitPenalty(finger, ik.q, setup.lambdaQ));
+        track.normalPenalty.push_back(std::exp(setup.lambdaA * (beta - finger.contactAngle - setup.theta)));
+    }
+    return track;
+}
+
+void evaluateCandidate(const EvaluationSetup& setup, const Pose& X_HO_start, int palmVia,
+                       const std::string& palmDetail, const std::vector<const FingerTrack*>& tracks,
+                       CandidateResult& c, bool record)
+{
+    const int nt = setup.viaCount();
+    const std::size_t n = tracks.size();
+    c.rejection = Rejection::None;
+    c.rejectedAtVia = -1;
+    c.detail.clear();
+    c.parts = PenaltyParts{};
+    c.penaltyWithoutFc = 0.0;
+    c.via.clear();
+    auto reject = [&](Rejection r, int t, std::string detail) {
+        c.rejection = r;
+        c.rejectedAtVia = t;
+        c.detail = std::move(detail);
+    };
+
+    ForceProblem forces;
+    forces.friction = setup.friction;
+    forces.forceExt = setup.forceExt;
+    forces.torqueExt = setup.torqueExt;
+    forces.p.resize(n);
+    forces.n.resize(n);
+    forces.J.resize(n);
+    forces.tauMax.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        forces.tauMax[i] = setup.fingers[i]->effort();
+
+    std::vector<std::vector<Pose>> links(n);
+    for (int t = 0; t < nt; ++t) {
+        if (t == palmVia) {
+            reject(Rejection::PalmCollision, t, palmDetail);
+            return;
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            if (tracks[i]->failedVia == t) {
+                reject(tracks[i]->rejection, t, tracks[i]->detail);
+                return;
+            }
+        }
+        const Pose X_HO = applyMotion(X_HO_start, setup.via[static_cast<std::size_t>(t)]);
+        for (std::size_t i = 0; i < n; ++i)
+            links[i] = linkPoses(*setup.fingers[i], tracks[i]->q[static_cast<std::size_t>(t)]);
+        for (std::size_t i = 0; i < n; ++i) {
+            for (std::size_t j = i + 1; j < n; ++j) {
+                if (auto hit = setup.collision.fingerVsFinger(setup.fingerIndices[i], links[i], setup.fingerIndices[j],
+                                                              links[j])) {
+                    reject(Rejection::FingerFinger, t,
+                           setup.fingers[i]->name + " and " + setup.fingers[j]->name + " collide (" + *hit + ")");
+                    return;
+                }
+            }
+        }
+        if (t == 0 && c.qualityEpsilon <= 0.0) {
+            reject(Rejection::NotForceClosure, t, "the grasp is not force closure");
+            return;
+        }
+
+        // Contact forces balancing the external wrench, and the joint torques they need.
+        std::vector<FingertipState> tips(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const GraspContact& gc = c.contacts[i];
+            tips[i] = fingertip(*setup.fingers[i], tracks[i]->q[static_cast<std::size_t>(t)]);
+            const Vec3 p_H = X_HO * gc.p_O;
+            forces.p[i] = p_H - X_HO.translation();
+            forces.n[i] = X_HO.linear() * gc.n_O;
+            forces.J[i] = contactJacobian(tips[i], p_H);
+        }
+        const ForceSolution sol = setup.frictionForces ? solveFrictionForces(forces) : solveMinNormForces(forces);
+        if (!sol.solved) {
+            reject(Rejection::ForceInfeasible, t, sol.failure.empty() ? "no contact forces balance the load" : sol.failure);
+            return;
+        }
+        double torquePenalty = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (sol.ratio[i] > 1.0) {
+                Eigen::Index j = 0;
+                (sol.tau[i].cwiseAbs().cwiseQuotient(forces.tauMax[i])).maxCoeff(&j);
+                const Finger& f = *setup.fingers[i];
+                reject(Rejection::TorqueLimit, t,
+                       fmt::format("{}: joint {} at {:.0f}% of its torque limit", f.name,
+                                   f.dofs[static_cast<std::size_t>(j)].joint, sol.ratio[i] * 100.0));
+                return;
+            }
+            torquePenalty += sol.ratio[i];
+        }
+
+        PenaltyParts parts;
+        for (std::size_t i = 0; i < n; ++i) {
+            parts.q += tracks[i]->jointPenalty[static_cast<std::size_t>(t)];
+            parts.a += tracks[i]->normalPenalty[static_cast<std::size_t>(t)];
+        }
+        parts.q *= setup.wq;
+        parts.a *= setup.wa;
+        parts.tau = setup.wtau * torquePenalty;
+        c.parts.q += parts.q;
+        c.parts.a += parts.a;
+        c.parts.tau += parts.tau;
+        if (record) {
+            ViaPointResult v;
+            v.X_HO = X_HO;
+            v.parts = parts;
+            for (std::size_t i = 0; i < n; ++i) {
+                FingerState fs;
+                fs.q = tracks[i]->q[static_cast<std::size_t>(t)];
+                fs.contact_H = X_HO * c.contacts[i].p_O;
+                fs.force_H = sol.f[i];
+                fs.tau = sol.tau[i];
+                fs.beta = tracks[i]->beta[static_cast<std::size_t>(t)];
+                v.fingers.push_back(std::move(fs));
+            }
+            c.via.push_back(std::move(v));
+        }
+    }
+    c.penaltyWithoutFc = c.parts.q + c.parts.a + c.parts.tau;
+}
+
+void applyQualityPenalty(int viaCount, double maxQuality, CandidateResult& c)
+{
+    if (!c.valid() || maxQuality <= 0.0)
+        return;
+    const double perVia = (maxQuality - c.qualityEpsilon) / maxQuality;
+    c.parts.fc = perVia * viaCount;
+    for (ViaPointResult& v : c.via)
+        v.parts.fc = perVia;
+}
+
+} // namespace dexplan

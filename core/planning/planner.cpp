@@ -1,0 +1,690 @@
+#include "core/planning/planner.h"
+
+#include "core/grasp/grasp_quality.h"
+#include "core/maps/workspace_map.h"
+#include "core/model/hand_model.h"
+#include "core/model/object_model.h"
+#include "core/model/task.h"
+#include "core/planning/evaluator.h"
+#include "core/planning/planner_internal.h"
+#include "core/planning/start_poses.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <fmt/format.h>
+#include <mutex>
+#include <thread>
+#include <unordered_map>
+
+namespace dexplan {
+
+LoadedTask::LoadedTask() = default;
+LoadedTask::LoadedTask(LoadedTask&&) noexcept = default;
+LoadedTask& LoadedTask::operator=(LoadedTask&&) noexcept = default;
+LoadedTask::~LoadedTask() = default;
+
+Expected<LoadedTask> loadTask(const std::filesystem::path& taskFile)
+{
+    auto task = readTask(taskFile);
+    if (!task)
+        return std::unexpected(task.error());
+    auto loaded = loadTask(*task);
+    if (!loaded && loaded.error().file.empty()) {
+        Error e = loaded.error();
+        e.file = taskFile.string();
+        return std::unexpected(e);
+    }
+    return loaded;
+}
+
+Expected<LoadedTask> loadTask(const Task& task)
+{
+    LoadedTask loaded;
+    loaded.task = std::make_unique<Task>(task);
+    HandLoadOptions handOptions;
+    handOptions.packagePaths = task.packagePaths;
+    auto hand = HandModel::load(task.handProfile, handOptions);
+    if (!hand)
+        return std::unexpected(hand.error());
+    loaded.hand = std::make_unique<HandModel>(std::move(*hand));
+    auto object = ObjectModel::create(task.object);
+    if (!object)
+        return std::unexpected(object.error());
+    loaded.object = std::make_unique<ObjectModel>(std::move(*object));
+
+    const HandModel& h = *loaded.hand;
+    auto fingerList = [&h] {
+        std::string names;
+        for (const Finger& f : h.fingers())
+            names += (names.empty() ? "" : ", ") + f.name;
+        return names;
+    };
+    if (task.fingers.empty())
+        return fail("", "fingers", "no fingers are used; the hand has: " + fingerList());
+    for (std::size_t i = 0; i < task.fingers.size(); ++i) {
+        const int index = h.fingerIndex(task.fingers[i]);
+        if (index < 0)
+            return fail("", fmt::format("fingers[{}]", i),
+                        "unknown finger '" + task.fingers[i] + "'; the hand has: " + fingerList());
+        if (std::find(loaded.fingers.begin(), loaded.fingers.end(), index) != loaded.fingers.end())
+            return fail("", fmt::format("fingers[{}]", i), "finger '" + task.fingers[i] + "' is listed twice");
+        loaded.fingers.push_back(index);
+    }
+    if (h.planar() && !loaded.object->planar())
+        return fail("", "object", "the hand is planar, so the object must be planar too (a rectangle)");
+    if (!h.planar() && loaded.object->planar())
+        return fail("", "object", "a rectangle is planar, but the hand is spatial");
+    for (std::size_t g = 0; g < task.grasps.size(); ++g) {
+        const CandidateGrasp& grasp = task.grasps[g];
+        const std::string place = fmt::format("grasps[{}]", g);
+        if (grasp.contacts.size() != task.fingers.size())
+            return fail("", place + ".contacts",
+                        fmt::format("expected one contact per used finger ({}), found {}", task.fingers.size(),
+                                    grasp.contacts.size()));
+        for (std::size_t c = 0; c < grasp.contacts.size(); ++c) {
+            const auto& name = grasp.contacts[c].finger;
+            if (std::find(task.fingers.begin(), task.fingers.end(), name) == task.fingers.end())
+                return fail("", fmt::format("{}.contacts[{}].finger", place, c),
+                            "'" + name + "' is not one of the used fingers");
+            for (std::size_t d = 0; d < c; ++d)
+                if (grasp.contacts[d].finger == name)
+                    return fail("", fmt::format("{}.contacts[{}].finger", place, c),
+                                "finger '" + name + "' has two contacts");
+        }
+    }
+    if ((task.problem == 1 || task.problem == 2) && task.grasps.empty() && !(task.problem == 1 && task.enumerateGrasps))
+        return fail("", "grasps", fmt::format("problem {} needs candidate grasps", task.problem));
+    if (task.problem == 1 && task.startPoses.empty())
+        return fail("", "start_poses", "problem 1 needs at least one start pose");
+    return loaded;
+}
+
+Expected<std::shared_ptr<const HandMaps>> prepareMaps(const LoadedTask& loaded, const PlanOptions& options,
+                                                      const StopCondition& stop, const ProgressSink& progress,
+                                                      std::vector<std::string>* warnings)
+{
+    MapSettings settings;
+    settings.voxelSize = loaded.task->mapResolution;
+    Expected<HandMaps> maps = options.cacheDir.empty()
+        ? buildHandMaps(*loaded.hand, loaded.fingers, settings, options.threads, stop, progress)
+        : loadOrBuildHandMaps(*loaded.hand, loaded.fingers, settings, options.cacheDir, options.threads, stop,
+                              progress, warnings);
+    if (!maps)
+        return std::unexpected(maps.error());
+    return std::make_shared<const HandMaps>(std::move(*maps));
+}
+
+namespace detail {
+
+std::vector<std::vector<GraspContact>> givenGraspContacts(const LoadedTask& loaded)
+{
+    const Task& task = *loaded.task;
+    const PointShell& shell = loaded.object->shell();
+    std::vector<std::vector<GraspContact>> grasps;
+    for (const CandidateGrasp& g : task.grasps) {
+        std::vector<GraspContact> contacts(task.fingers.size());
+        for (const CandidateContact& cc : g.contacts) {
+            const auto slot = static_cast<std::size_t>(
+                std::find(task.fingers.begin(), task.fingers.end(), cc.finger) - task.fingers.begin());
+            GraspContact& gc = contacts[slot];
+            gc.finger = loaded.fingers[slot];
+            gc.p_O = cc.point;
+            if (cc.normal) {
+                gc.n_O = cc.normal->normalized();
+            } else {
+                // The normal of the nearest shell point.
+                std::size_t best = 0;
+                double bestDistance = std::numeric_limits<double>::infinity();
+                for (std::size_t k = 0; k < shell.size(); ++k) {
+                    const double d = (shell.points[k] - cc.point).squaredNorm();
+                    if (d < bestDistance) {
+                        bestDistance = d;
+                        best = k;
+                    }
+                }
+                gc.n_O = shell.size() ? shell.normals[best] : Vec3::UnitX();
+            }
+        }
+        grasps.push_back(std::move(contacts));
+    }
+    return grasps;
+}
+
+double quality(const EvaluationSetup& setup, const std::vector<GraspContact>& contacts)
+{
+    std::vector<Contact> cs;
+    cs.reserve(contacts.size());
+    for (const GraspContact& gc : contacts)
+        cs.push_back(Contact{gc.p_O, gc.n_O});
+    return graspQuality(cs, setup.friction).epsilon;
+}
+
+std::string enumeratedName(const EvaluationSetup& setup, const std::vector<GraspContact>& contacts)
+{
+    std::string name;
+    for (std::size_t i = 0; i < contacts.size(); ++i)
+        name += fmt::format("{}{}#{}", i ? " " : "", setup.fingers[i]->name, contacts[i].shellIndex);
+    return name;
+}
+
+void fillParameters(const EvaluationSetup& setup, const LoadedTask& loaded, PlanResult& r)
+{
+    const Task& task = *loaded.task;
+    r.problem = task.problem;
+    r.planar = loaded.hand->planar();
+    r.mu = setup.friction.mu;
+    r.coneEdges = setup.friction.edges;
+    r.torqueScale = setup.friction.torqueScale;
+    r.lambdaQ = setup.lambdaQ;
+    r.lambdaA = setup.lambdaA;
+    r.forceModel = setup.frictionForces ? "friction" : "min-norm";
+    r.viaPoints = setup.viaCount();
+    for (const Finger* f : setup.fingers)
+        r.fingers.push_back(f->name);
+}
+
+bool furtherThan(const CandidateResult& a, int via, Rejection reason)
+{
+    if (a.rejectedAtVia != via)
+        return a.rejectedAtVia > via;
+    return static_cast<int>(a.rejection) > static_cast<int>(reason);
+}
+
+} // namespace detail
+
+namespace {
+
+using detail::enumeratedName;
+using detail::quality;
+
+/// A valid enumerated candidate, kept compactly until the run's max Q is known.
+struct CompactCandidate {
+    std::array<int, kMaxEnumeratedFingers> shell{};
+    double qualityEpsilon = 0.0;
+    PenaltyParts parts;
+    double penaltyWithoutFc = 0.0;
+};
+
+struct ArrayHash {
+    std::size_t operator()(const std::array<int, kMaxEnumeratedFingers>& a) const noexcept
+    {
+        std::size_t h = 1469598103934665603ull;
+        for (int v : a)
+            h = (h ^ static_cast<std::size_t>(v)) * 1099511628211ull;
+        return h;
+    }
+};
+
+/// Per-pose output of a worker.
+struct PoseOutput {
+    StartPoseResult pose;
+    std::vector<CandidateResult> candidates;  // given grasps: all; enumerated: none (see compact)
+    std::vector<CompactCandidate> compact;     // enumerated: valid ones (possibly pruned)
+    CandidateResult furthest;                  // enumerated: the rejected candidate that got furthest
+    bool hasFurthest = false;
+    std::array<long long, kRejectionCount> rejections{};
+    long long evaluations = 0, ikSolves = 0, qualityEvaluations = 0;
+    bool pruned = false;
+};
+
+class ProgressThrottle {
+public:
+    ProgressThrottle(const ProgressSink& sink, long long total)
+        : m_sink(sink)
+        , m_total(total)
+    {
+    }
+    void step()
+    {
+        const long long done = ++m_done;
+        if (!m_sink)
+            return;
+        const auto now = std::chrono::steady_clock::now();
+        std::lock_guard lock(m_mutex);
+        if (done < m_total && now - m_last < std::chrono::milliseconds(50))
+            return;
+        m_last = now;
+        m_sink(Progress{"planning", m_total ? double(done) / double(m_total) : 1.0, done, m_total});
+    }
+
+private:
+    const ProgressSink& m_sink;
+    long long m_total;
+    std::atomic<long long> m_done{0};
+    std::mutex m_mutex;
+    std::chrono::steady_clock::time_point m_last{};
+};
+
+/// Keeps the candidates that can still be a pose's best or among the top K for any final max Q:
+/// the Pareto front of (low P without fc, high Q) and the lowest P-without-fc ones.
+void pruneCompact(std::vector<CompactCandidate>& v, std::size_t keepLowest)
+{
+    std::sort(v.begin(), v.end(), [](const CompactCandidate& a, const CompactCandidate& b) {
+        if (a.penaltyWithoutFc != b.penaltyWithoutFc)
+            return a.penaltyWithoutFc < b.penaltyWithoutFc;
+        return a.shell < b.shell;
+    });
+    std::vector<CompactCandidate> out;
+    double bestQ = -1.0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        if (i < keepLowest || v[i].qualityEpsilon > bestQ)
+            out.push_back(v[i]);
+        bestQ = std::max(bestQ, v[i].qualityEpsilon);
+    }
+    std::sort(out.begin(), out.end(), [](const CompactCandidate& a, const CompactCandidate& b) { return a.shell < b.shell; });
+    v = std::move(out);
+}
+
+class FastPlanner {
+public:
+    FastPlanner(const LoadedTask& loaded, const HandMaps& maps, const PlanOptions& options, const StopCondition& stop)
+        : m_loaded(loaded)
+        , m_setup(makeSetup(loaded, maps))
+        , m_options(options)
+        , m_stop(stop)
+    {
+        m_given = detail::givenGraspContacts(loaded);
+        for (const auto& g : m_given)
+            m_givenQuality.push_back(quality(m_setup, g));
+        m_enumerate = loaded.task->enumerateGrasps || loaded.task->grasps.empty();
+        m_stride = std::max(1, loaded.task->graspStride);
+    }
+
+    const EvaluationSetup& setup() const { return m_setup; }
+    bool enumerates() const { return m_enumerate; }
+
+    void evaluatePose(PoseOutput& out)
+    {
+        StartPoseResult& pose = out.pose;
+        std::string palmDetail;
+        const int palmVia = palmCollisionVia(m_setup, pose.X_HO, &palmDetail);
+        pose.evaluated = true;
+        if (m_enumerate)
+            evaluateEnumerated(out, palmVia, palmDetail);
+        else
+            evaluateGiven(out, palmVia, palmDetail);
+    }
+
+private:
+    void evaluateGiven(PoseOutput& out, int palmVia, const std::string& palmDetail)
+    {
+        StartPoseResult& pose = out.pose;
+        const std::size_t n = m_setup.fingers.size();
+        std::vector<char> reach(n, 0), feas(n, 0);
+        for (std::size_t g = 0; g < m_given.size(); ++g) {
+            std::vector<FingerTrack> tracks(n);
+            std::vector<const FingerTrack*> ptrs(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                tracks[i] = trackFinger(m_setup, static_cast<int>(i), pose.X_HO, m_given[g][i].p_O, m_given[g][i].n_O);
+                out.ikSolves += tracks[i].ikSolves;
+                reach[i] |= tracks[i].reachableAtStart;
+                feas[i] |= tracks[i].feasibleAtStart;
+                ptrs[i] = &tracks[i];
+            }
+            CandidateResult c;
+            c.startPose = pose.index;
+            c.grasp = static_cast<int>(g);
+            c.name = m_loaded.task->grasps[g].name;
+            c.contacts = m_given[g];
+            c.qualityEpsilon = m_givenQuality[g];
+            evaluateCandidate(m_setup, pose.X_HO, palmVia, palmDetail, ptrs, c, false);
+            ++out.evaluations;
+            ++out.rejections[static_cast<std::size_t>(c.rejection)];
+            ++pose.evaluatedCandidates;
+            if (c.valid())
+                ++pose.validCandidates;
+            else if (!out.hasFurthest || detail::furtherThan(c, out.furthest.rejectedAtVia, out.furthest.rejection)) {
+                out.furthest = c;
+                out.hasFurthest = true;
+            }
+            out.candidates.push_back(std::move(c));
+        }
+        classify(pose, palmVia, reach, feas);
+        if (out.hasFurthest && pose.validCandidates == 0) {
+            pose.rejection = out.furthest.rejection;
+            pose.rejectedAtVia = out.furthest.rejectedAtVia;
+            pose.detail = out.furthest.detail;
+        }
+    }
+
+    void classify(StartPoseResult& pose, int palmVia, const std::vector<char>& reach, const std::vector<char>& feas)
+    {
+        const bool allReach = std::all_of(reach.begin(), reach.end(), [](char c) { return c != 0; });
+        const bool allFeas = std::all_of(feas.begin(), feas.end(), [](char c) { return c != 0; });
+        pose.set = PoseSet::X;
+        if (palmVia != 0 && allReach) {
+            pose.set = PoseSet::XReach;
+            if (allFeas)
+                pose.set = PoseSet::XFeas;
+        }
+        if (pose.validCandidates > 0)
+            pose.set = PoseSet::XFinal;
+    }
+
+    void evaluateEnumerated(PoseOutput& out, int palmVia, const std::string& palmDetail)
+    {
+        StartPoseResult& pose = out.pose;
+        const std::size_t n = m_setup.fingers.size();
+        const PointShell& shell = m_loaded.object->shell();
+        std::vector<char> reach(n, 0), feas(n, 0);
+        if (palmVia == 0) {
+            classify(pose, palmVia, reach, feas);
+            pose.rejection = Rejection::PalmCollision;
+            pose.rejectedAtVia = 0;
+            pose.detail = palmDetail;
+            return;
+        }
+        // Per-finger pruning: a contact stays only if its finger can follow it over the whole motion.
+        std::vector<std::vector<int>> points(n);
+        std::vector<std::vector<FingerTrack>> tracks(n);
+        Rejection furthestReason = Rejection::None;
+        int furthestVia = -1;
+        std::string furthestDetail;
+        for (std::size_t i = 0; i < n; ++i) {
+            for (std::size_t k = 0; k < shell.size(); k += static_cast<std::size_t>(m_stride)) {
+                if ((k & 63) == 0 && m_stop.stopRequested()) {
+                    pose.evaluated = false;
+                    return;
+                }
+                FingerTrack t = trackFinger(m_setup, static_cast<int>(i), pose.X_HO, shell.points[k], shell.normals[k]);
+                out.ikSolves += t.ikSolves;
+                reach[i] |= t.reachableAtStart;
+                feas[i] |= t.feasibleAtStart;
+                if (!t.ok()) {
+                    if (t.failedVia > furthestVia
+                        || (t.failedVia == furthestVia && static_cast<int>(t.rejection) > static_cast<int>(furthestReason))) {
+                        furthestVia = t.failedVia;
+                        furthestReason = t.rejection;
+                        furthestDetail = t.detail;
+                    }
+                    continue;
+                }
+                points[i].push_back(static_cast<int>(k));
+                tracks[i].push_back(std::move(t));
+            }
+        }
+        if (palmVia > 0 && furthestVia < palmVia && palmVia >= 0) {
+            furthestVia = palmVia;
+            furthestReason = Rejection::PalmCollision;
+            furthestDetail = palmDetail;
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            if (points[i].empty()) {
+                classify(pose, palmVia, reach, feas);
+                pose.rejection = furthestReason;
+                pose.rejectedAtVia = furthestVia;
+                pose.detail = furthestDetail;
+                return;
+            }
+        }
+
+        // Every combination of the surviving contacts.
+        std::vector<std::size_t> idx(n, 0);
+        std::vector<const FingerTrack*> ptrs(n);
+        CandidateResult c;
+        c.startPose = pose.index;
+        c.contacts.resize(n);
+        const std::size_t perPoseCap = 4096;
+        const std::size_t keepLowest = static_cast<std::size_t>(std::max(16, 2 * m_options.topK));
+        long long counter = 0;
+        for (;;) {
+            if ((++counter & 255) == 0 && m_stop.stopRequested()) {
+                pose.evaluated = false;
+                out.compact.clear();
+                return;
+            }
+            std::array<int, kMaxEnumeratedFingers> key{};
+            key.fill(-1);
+            for (std::size_t i = 0; i < n; ++i) {
+                const int k = points[i][idx[i]];
+                key[i] = k;
+                GraspContact& gc = c.contacts[i];
+                gc.finger = m_setup.fingerIndices[i];
+                gc.shellIndex = k;
+                gc.p_O = shell.points[static_cast<std::size_t>(k)];
+                gc.n_O = shell.normals[static_cast<std::size_t>(k)];
+                ptrs[i] = &tracks[i][idx[i]];
+            }
+            auto cached = m_qualityCache.find(key);
+            if (cached == m_qualityCache.end()) {
+                cached = m_qualityCache.emplace(key, quality(m_setup, c.contacts)).first;
+                ++out.qualityEvaluations;
+            }
+            c.qualityEpsilon = cached->second;
+            evaluateCandidate(m_setup, pose.X_HO, palmVia, palmDetail, ptrs, c, false);
+            ++out.evaluations;
+            ++pose.evaluatedCandidates;
+            ++out.rejections[static_cast<std::size_t>(c.rejection)];
+            if (c.valid()) {
+                ++pose.validCandidates;
+                CompactCandidate cc;
+                cc.shell = key;
+                cc.qualityEpsilon = c.qualityEpsilon;
+                cc.parts = c.parts;
+                cc.penaltyWithoutFc = c.penaltyWithoutFc;
+                out.compact.push_back(cc);
+                if (out.compact.size() > 2 * perPoseCap) {
+                    pruneCompact(out.compact, keepLowest);
+                    out.pruned = true;
+                }
+            } else if (!out.hasFurthest || detail::furtherThan(c, out.furthest.rejectedAtVia, out.furthest.rejection)) {
+                out.furthest = c;
+                out.hasFurthest = true;
+            }
+            // Next combination (odometer order: last finger fastest).
+            std::size_t i = n;
+            while (i > 0) {
+                --i;
+                if (++idx[i] < points[i].size())
+                    break;
+                idx[i] = 0;
+                if (i == 0) {
+                    i = n + 1;
+                    break;
+                }
+            }
+            if (i == n + 1)
+                break;
+        }
+        if (out.compact.size() > perPoseCap) {
+            pruneCompact(out.compact, keepLowest);
+            out.pruned = true;
+        }
+        classify(pose, palmVia, reach, feas);
+        if (pose.validCandidates == 0 && out.hasFurthest) {
+            pose.rejection = out.furthest.rejection;
+            pose.rejectedAtVia = out.furthest.rejectedAtVia;
+            pose.detail = out.furthest.detail;
+        }
+    }
+
+    const LoadedTask& m_loaded;
+    EvaluationSetup m_setup;
+    const PlanOptions& m_options;
+    const StopCondition& m_stop;
+    std::vector<std::vector<GraspContact>> m_given;
+    std::vector<double> m_givenQuality;
+    bool m_enumerate = false;
+    int m_stride = 1;
+    // Q_g depends only on the contacts in O: computed once per grasp. One cache per worker.
+    std::unordered_map<std::array<int, kMaxEnumeratedFingers>, double, ArrayHash> m_qualityCache;
+};
+
+} // namespace
+
+namespace detail {
+
+/// Re-evaluates a kept candidate with per-via details.
+void recordDetails(const EvaluationSetup& setup, const Pose& X_HO_start, CandidateResult& c)
+{
+    const std::size_t n = c.contacts.size();
+    std::vector<FingerTrack> tracks(n);
+    std::vector<const FingerTrack*> ptrs(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        tracks[i] = trackFinger(setup, static_cast<int>(i), X_HO_start, c.contacts[i].p_O, c.contacts[i].n_O);
+        ptrs[i] = &tracks[i];
+    }
+    std::string palmDetail;
+    const int palmVia = palmCollisionVia(setup, X_HO_start, &palmDetail);
+    const double fc = c.parts.fc;
+    evaluateCandidate(setup, X_HO_start, palmVia, palmDetail, ptrs, c, true);
+    c.parts.fc = fc;
+    if (c.valid() && !c.via.empty()) {
+        const double perVia = fc / static_cast<double>(c.via.size());
+        for (ViaPointResult& v : c.via)
+            v.parts.fc = perVia;
+    }
+}
+
+} // namespace detail
+
+Expected<PlanResult> planReference(const LoadedTask& loaded, const HandMaps& maps, const PlanOptions& options,
+                                   const StopCondition& stop, const ProgressSink& progress);
+
+Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const PlanOptions& options,
+                          const StopCondition& stop, const ProgressSink& progress)
+{
+    if (loaded.fingers.size() > static_cast<std::size_t>(kMaxEnumeratedFingers) && loaded.task->enumerateGrasps)
+        return fail("", "fingers", fmt::format("grasp enumeration supports up to {} fingers", kMaxEnumeratedFingers));
+    if (options.shardCount < 1 || options.shardIndex < 0 || options.shardIndex >= options.shardCount)
+        return fail("", "shard", fmt::format("shard {}/{} is not a valid slice", options.shardIndex + 1, options.shardCount));
+    const PlanEstimate estimate = estimatePlan(loaded, options);
+    if (estimate.bytes > options.memoryLimitBytes)
+        return fail("", "", "the search would need about " + estimate.summary
+                                + "; reduce the start region, its steps, the orientations or the point count");
+    if (options.timeLimitSeconds > 0.0 && estimate.seconds > options.timeLimitSeconds)
+        return fail("", "", "the search would take about " + estimate.summary
+                                + "; reduce the start region, its steps, the orientations or the point count");
+    if (options.reference)
+        return planReference(loaded, maps, options, stop, progress);
+
+    const auto started = std::chrono::steady_clock::now();
+    const int topK = options.topK >= 0 ? options.topK : loaded.task->topK;
+    FastPlanner prototype(loaded, maps, options, stop);
+    const EvaluationSetup& setup = prototype.setup();
+
+    PlanResult result;
+    detail::fillParameters(setup, loaded, result);
+    result.topK = topK;
+    std::vector<StartPoseResult> all = sampleStartPoses(loaded, &maps);
+    result.totalStartPoses = static_cast<long long>(all.size());
+    if (options.shardCount > 1)
+        result.shard = fmt::format("{}/{}", options.shardIndex + 1, options.shardCount);
+    std::vector<PoseOutput> outputs;
+    for (StartPoseResult& p : all)
+        if (p.index % options.shardCount == options.shardIndex) {
+            PoseOutput o;
+            o.pose = std::move(p);
+            outputs.push_back(std::move(o));
+        }
+
+    int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+    threads = std::clamp(threads, 1, std::max<int>(1, static_cast<int>(outputs.size())));
+    result.threads = threads;
+    ProgressThrottle throttle(progress, static_cast<long long>(outputs.size()));
+    std::atomic<std::size_t> next{0};
+    auto work = [&]() {
+        FastPlanner planner(loaded, maps, options, stop);
+        for (;;) {
+            const std::size_t i = next.fetch_add(1);
+            if (i >= outputs.size() || stop.stopRequested())
+                return;
+            planner.evaluatePose(outputs[i]);
+            throttle.step();
+        }
+    };
+    if (threads == 1) {
+        work();
+    } else {
+        std::vector<std::jthread> pool;
+        for (int t = 0; t < threads; ++t)
+            pool.emplace_back(work);
+    }
+    result.partial = stop.stopRequested();
+
+    // Gather in pose order, so the result does not depend on the thread count.
+    std::vector<CandidateResult> candidates;
+    bool pruned = false;
+    for (PoseOutput& o : outputs) {
+        for (std::size_t k = 0; k < kRejectionCount; ++k)
+            result.rejections[k] += o.rejections[k];
+        result.evaluations += o.evaluations;
+        result.ikSolves += o.ikSolves;
+        result.qualityEvaluations += o.qualityEvaluations;
+        pruned = pruned || o.pruned;
+        for (CandidateResult& c : o.candidates)
+            candidates.push_back(std::move(c));
+        for (const CompactCandidate& cc : o.compact) {
+            CandidateResult c;
+            c.startPose = o.pose.index;
+            c.qualityEpsilon = cc.qualityEpsilon;
+            c.parts = cc.parts;
+            c.penaltyWithoutFc = cc.penaltyWithoutFc;
+            const PointShell& shell = loaded.object->shell();
+            for (std::size_t i = 0; i < setup.fingers.size(); ++i) {
+                GraspContact gc;
+                gc.finger = setup.fingerIndices[i];
+                gc.shellIndex = cc.shell[i];
+                gc.p_O = shell.points[static_cast<std::size_t>(cc.shell[i])];
+                gc.n_O = shell.normals[static_cast<std::size_t>(cc.shell[i])];
+                c.contacts.push_back(gc);
+            }
+            c.name = enumeratedName(setup, c.contacts);
+            candidates.push_back(std::move(c));
+        }
+        result.poses.push_back(std::move(o.pose));
+    }
+    // Candidates refer to poses by their position in result.poses.
+    std::unordered_map<int, int> position;
+    for (std::size_t p = 0; p < result.poses.size(); ++p)
+        position[result.poses[p].index] = static_cast<int>(p);
+    for (CandidateResult& c : candidates)
+        c.startPose = position[c.startPose];
+    if (pruned)
+        result.warnings.push_back("many valid grasps per start pose: kept the Pareto front of (P without the quality "
+                                  "part, Q) and the lowest ones; the best per pose is exact, the top K list may omit "
+                                  "runners-up");
+    const bool keepAll = loaded.task->problem == 1 && !prototype.enumerates();
+    detail::finish(setup.viaCount(), candidates, result, topK, keepAll, options.shardCount > 1);
+    for (CandidateResult& c : result.candidates)
+        if (c.valid())
+            detail::recordDetails(setup, result.poses[static_cast<std::size_t>(c.startPose)].X_HO, c);
+    result.elapsedSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return result;
+}
+
+PlanEstimate estimatePlan(const LoadedTask& loaded, const PlanOptions& options)
+{
+    PlanEstimate e;
+    const Task& task = *loaded.task;
+    if (task.problem == 1) {
+        e.startPoses = static_cast<long long>(task.startPoses.size());
+    } else {
+        e.startPoses = 1;
+        for (int a = 0; a < 3; ++a) {
+            e.startPoses *= task.region.automatic ? 1 : sampleCount(task.region.min[a], task.region.max[a], task.region.step[a]);
+            e.startPoses *= sampleCount(task.region.rpyMin[a], task.region.rpyMax[a], task.region.rpyStep[a]);
+        }
+    }
+    e.startPoses = (e.startPoses + options.shardCount - 1) / std::max(1, options.shardCount);
+    e.viaPoints = task.viaPoints;
+    const long long fingers = static_cast<long long>(loaded.fingers.size());
+    const bool enumerate = task.enumerateGrasps || task.grasps.empty();
+    const long long points = static_cast<long long>(loaded.object->shell().size()) / std::max(1, task.graspStride);
+    if (enumerate) {
+        e.perFingerChecks = e.startPoses * e.viaPoints * points * fingers;
+    } else {
+        e.perFingerChecks = e.startPoses * e.viaPoints * static_cast<long long>(task.grasps.size()) * fingers;
+        e.candidateEvaluations = e.startPoses * static_cast<long long>(task.grasps.size());
+    }
+    e.bytes = static_cast<std::size_t>(e.startPoses) * (sizeof(StartPoseResult) + 256)
+        + static_cast<std::size_t>(e.candidateEvaluations) * (sizeof(CandidateResult) + 128);
+    // Most per-finger checks stop at the voxel pre-filter; about a microsecond each on average.
+    e.seconds = static_cast<double>(e.perFingerChecks) * 1e-6 + static_cast<double>(e.candidateEvaluations) * 2e-5;
+    e.summary = fmt::format("{} start poses × {} via points, {} per-finger checks, {} MiB, {:.0f} s", e.startPoses,
+                            e.viaPoints, e.perFingerChecks, e.bytes >> 20, e.seconds);
+    return e;
+}
+
+} // namespace dexplan

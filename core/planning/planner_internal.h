@@ -1,0 +1,28 @@
+#pragma once
+
+// Pieces shared by the fast planner and the reference evaluator.
+
+#include "core/planning/evaluator.h"
+
+#include <vector>
+
+namespace dexplan {
+
+/// Grasp enumeration combines the points of at most this many fingers.
+inline constexpr int kMaxEnumeratedFingers = 5;
+
+namespace detail {
+std::vector<std::vector<GraspContact>> givenGraspContacts(const LoadedTask& loaded);
+double quality(const EvaluationSetup& setup, const std::vector<GraspContact>& contacts);
+std::string enumeratedName(const EvaluationSetup& setup, const std::vector<GraspContact>& contacts);
+void fillParameters(const EvaluationSetup& setup, const LoadedTask& loaded, PlanResult& result);
+bool furtherThan(const CandidateResult& a, int via, Rejection reason);
+/// max Q over the valid candidates, the fc parts, best per pose, and the kept ranked candidates.
+/// Keeps every candidate with keepAll; with forMerge, also every valid candidate that could still
+/// be a pose's best or among the top K once slices are merged and max Q can only grow.
+void finish(int viaCount, std::vector<CandidateResult>& candidates, PlanResult& result, int topK, bool keepAll,
+            bool forMerge);
+void recordDetails(const EvaluationSetup& setup, const Pose& X_HO_start, CandidateResult& candidate);
+} // namespace detail
+
+} // namespace dexplan
