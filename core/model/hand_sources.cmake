@@ -1,1 +1,4 @@
-list(APPEND DEXPLAN_CORE_SOURCES)
+list(APPEND DEXPLAN_CORE_SOURCES
+    ${CMAKE_CURRENT_LIST_DIR}/hand_profile.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/hand_urdf.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/hand_model.cpp)

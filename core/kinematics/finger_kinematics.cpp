@@ -1,0 +1,227 @@
+#include "core/kinematics/finger_kinematics.h"
+
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <cmath>
+
+namespace dexplan {
+
+namespace {
+
+Pose jointMotion(const ChainJoint& j, double v)
+{
+    Pose M = Pose::Identity();
+    if (j.type == JointType::Revolute)
+        M.linear() = Eigen::AngleAxisd(v, j.axis).toRotationMatrix();
+    else if (j.type == JointType::Prismatic)
+        M.translation() = v * j.axis;
+    return M;
+}
+
+double jointValue(const ChainJoint& j, const Eigen::VectorXd& q)
+{
+    return j.dof < 0 ? 0.0 : j.multiplier * q[j.dof] + j.offset;
+}
+
+/// Walks the chain, calling visit(joint, X_HJ after the joint's motion, world axis) per joint.
+template <class Visit>
+Pose walk(const Finger& finger, const Eigen::VectorXd& q, Visit&& visit)
+{
+    Pose X = finger.X_HB;
+    for (const ChainJoint& j : finger.chain) {
+        X = X * j.X_PJ;
+        const Vec3 axis_H = X.linear() * j.axis;
+        const Vec3 origin_H = X.translation();
+        X = X * jointMotion(j, jointValue(j, q));
+        visit(j, X, axis_H, origin_H);
+    }
+    return X;
+}
+
+Eigen::VectorXd clampTo(const Eigen::VectorXd& q, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
+{
+    return q.cwiseMax(lo).cwiseMin(hi);
+}
+
+/// 2 if every revolute axis is parallel (and prismatic axes perpendicular to it): the fingertip
+/// centre then moves in a plane; else 3.
+int taskDimension(const Finger& finger, const Eigen::VectorXd& q)
+{
+    Vec3 first = Vec3::Zero();
+    bool planar = true;
+    walk(finger, q, [&](const ChainJoint& j, const Pose&, const Vec3& a, const Vec3&) {
+        if (j.type != JointType::Revolute)
+            return;
+        if (first.isZero())
+            first = a;
+        else if (first.cross(a).norm() > 1e-9)
+            planar = false;
+    });
+    if (first.isZero())
+        return 3;
+    walk(finger, q, [&](const ChainJoint& j, const Pose&, const Vec3& a, const Vec3&) {
+        if (j.type == JointType::Prismatic && std::abs(first.dot(a)) > 1e-9)
+            planar = false;
+    });
+    return planar ? 2 : 3;
+}
+
+} // namespace
+
+Eigen::VectorXd jointValues(const Finger& finger, const Eigen::VectorXd& q)
+{
+    Eigen::VectorXd v(static_cast<Eigen::Index>(finger.chain.size()));
+    for (std::size_t k = 0; k < finger.chain.size(); ++k)
+        v[static_cast<Eigen::Index>(k)] = jointValue(finger.chain[k], q);
+    return v;
+}
+
+std::vector<Pose> linkPoses(const Finger& finger, const Eigen::VectorXd& q)
+{
+    std::vector<Pose> poses;
+    poses.reserve(finger.chain.size());
+    walk(finger, q, [&](const ChainJoint&, const Pose& X, const Vec3&, const Vec3&) { poses.push_back(X); });
+    return poses;
+}
+
+Pose tipLinkPose(const Finger& finger, const Eigen::VectorXd& q)
+{
+    return walk(finger, q, [](const ChainJoint&, const Pose&, const Vec3&, const Vec3&) {});
+}
+
+Vec3 fingertipCenter(const Finger& finger, const Eigen::VectorXd& q)
+{
+    return tipLinkPose(finger, q) * finger.tipCenter_L;
+}
+
+FingertipState fingertip(const Finger& finger, const Eigen::VectorXd& q)
+{
+    struct Axis {
+        const ChainJoint* joint;
+        Vec3 axis, origin;
+    };
+    Axis axes[32];
+    std::vector<Axis> more;
+    std::size_t count = 0;
+    const Pose X = walk(finger, q, [&](const ChainJoint& j, const Pose&, const Vec3& a, const Vec3& o) {
+        if (j.dof < 0)
+            return;
+        if (count < std::size(axes))
+            axes[count] = {&j, a, o};
+        else
+            more.push_back({&j, a, o});
+        ++count;
+    });
+    FingertipState s;
+    s.center = X * finger.tipCenter_L;
+    s.padNormal = (X.linear() * finger.padNormal_L).normalized();
+    s.Jc = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, finger.dofCount());
+    s.Jw = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, finger.dofCount());
+    for (std::size_t k = 0; k < count; ++k) {
+        const Axis& ax = k < std::size(axes) ? axes[k] : more[k - std::size(axes)];
+        const double m = ax.joint->multiplier;
+        if (ax.joint->type == JointType::Revolute) {
+            s.Jc.col(ax.joint->dof) += m * ax.axis.cross(s.center - ax.origin);
+            s.Jw.col(ax.joint->dof) += m * ax.axis;
+        } else {
+            s.Jc.col(ax.joint->dof) += m * ax.axis;
+        }
+    }
+    return s;
+}
+
+IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eigen::VectorXd& seed,
+                          const IkOptions& options)
+{
+    const int n = finger.dofCount();
+    const Eigen::VectorXd lo = finger.lower(), hi = finger.upper();
+    const Eigen::VectorXd mid = 0.5 * (lo + hi);
+    IkResult result;
+    if (seed.size() != n || !seed.allFinite()) {
+        result.q = mid;
+        result.error = (target_H - fingertipCenter(finger, mid)).norm();
+        return result;
+    }
+
+    Eigen::VectorXd q = clampTo(seed, lo, hi);
+    FingertipState s = fingertip(finger, q);
+    double err = (target_H - s.center).norm();
+    const int task = taskDimension(finger, q);
+    const bool redundant = n > task;
+    double mu = options.damping * options.damping;
+    constexpr double kNullGain = 0.5;   // fraction of the way to the middle per step, in the null space
+    constexpr double kNullDone = 1e-6;  // rad (or m): the null-space step below which we stop
+    bool useNull = redundant;
+
+    int it = 0;
+    for (; it < options.maxIterations; ++it) {
+        const Vec3 e = target_H - s.center;
+        // Active set: DOFs at a limit that the step would push further out are held.
+        std::vector<bool> freeDof(static_cast<std::size_t>(n), true);
+        Eigen::VectorXd dq(n), nullStep(n);
+        for (int pass = 0; pass <= n; ++pass) {
+            Eigen::Matrix<double, 3, Eigen::Dynamic> J = s.Jc;
+            Eigen::VectorXd mask = Eigen::VectorXd::Ones(n);
+            for (int i = 0; i < n; ++i)
+                if (!freeDof[static_cast<std::size_t>(i)]) {
+                    J.col(i).setZero();
+                    mask[i] = 0;
+                }
+            const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+            const Eigen::VectorXd& sv = svd.singularValues();
+            dq.setZero();
+            Eigen::MatrixXd N = mask.asDiagonal();
+            const double smax = sv.size() > 0 ? sv[0] : 0.0;
+            for (Eigen::Index k = 0; k < sv.size(); ++k) {
+                const double sk = sv[k];
+                dq += (sk / (sk * sk + mu)) * svd.matrixU().col(k).dot(e) * svd.matrixV().col(k);
+                if (k < task && sk > 1e-9 * std::max(1.0, smax))
+                    N -= svd.matrixV().col(k) * svd.matrixV().col(k).transpose();
+            }
+            nullStep.setZero();
+            if (useNull)
+                nullStep = N * (mask.asDiagonal() * (kNullGain * (mid - q)));
+            dq += nullStep;
+            bool changed = false;
+            for (int i = 0; i < n; ++i) {
+                if (!freeDof[static_cast<std::size_t>(i)])
+                    continue;
+                if ((q[i] <= lo[i] && dq[i] < 0) || (q[i] >= hi[i] && dq[i] > 0)) {
+                    freeDof[static_cast<std::size_t>(i)] = false;
+                    changed = true;
+                }
+            }
+            if (!changed)
+                break;
+        }
+
+        if (err < options.tolerance && (!useNull || nullStep.norm() < kNullDone))
+            break;
+        if (dq.norm() < 1e-15)
+            break; // stuck: at the limits, or at a stationary point of the error
+
+        const Eigen::VectorXd qTrial = clampTo(q + dq, lo, hi);
+        FingertipState trial = fingertip(finger, qTrial);
+        const double errTrial = (target_H - trial.center).norm();
+        if (errTrial < err || errTrial < options.tolerance) {
+            q = qTrial;
+            s = std::move(trial);
+            err = errTrial;
+            mu = std::max(mu * 0.25, 1e-16);
+            useNull = redundant;
+        } else {
+            mu = mu * 8.0 + 1e-12;
+            useNull = false; // retry with the primary task alone
+            if (mu > 1e6)
+                break;
+        }
+    }
+    result.iterations = it;
+    result.q = q;
+    result.error = err;
+    result.converged = err < options.tolerance;
+    return result;
+}
+
+} // namespace dexplan
