@@ -10,6 +10,7 @@
 #include "core/planning/result_io.h"
 
 #include <csignal>
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 #include <fmt/format.h>
@@ -155,13 +156,26 @@ int plan(const PlanArgs& a)
 
     std::mutex printing;
     std::string lastStage;
+    int lastTenth = -1;
+    const bool terminal = ::isatty(2) != 0;
     ProgressSink progress;
     if (!a.quiet)
         progress = [&](const Progress& p) {
             std::lock_guard lock(printing);
-            std::fprintf(stderr, "\r%-10s %5.1f%%  (%lld/%lld)   ", p.stage.c_str(), 100.0 * p.fraction, p.done, p.total);
-            if (p.fraction >= 1.0)
-                std::fputc('\n', stderr);
+            if (terminal) {
+                // One updating line per stage.
+                std::fprintf(stderr, "\r%-10s %5.1f%%  (%lld/%lld)   ", p.stage.c_str(), 100.0 * p.fraction, p.done, p.total);
+                if (p.fraction >= 1.0)
+                    std::fputc('\n', stderr);
+            } else {
+                // Logs get a line per tenth.
+                const int tenth = static_cast<int>(p.fraction * 10.0);
+                if (p.stage != lastStage)
+                    lastTenth = -1;
+                if (tenth != lastTenth)
+                    std::fprintf(stderr, "%s %3d%% (%lld/%lld)\n", p.stage.c_str(), tenth * 10, p.done, p.total);
+                lastTenth = tenth;
+            }
             lastStage = p.stage;
         };
     if (a.verbose) {
@@ -184,10 +198,6 @@ int plan(const PlanArgs& a)
     }
     for (const std::string& w : warnings)
         result->warnings.push_back(w);
-    if (!a.quiet) {
-        std::lock_guard lock(printing);
-        std::fputc('\n', stderr);
-    }
 
     {
         const std::string text = resultToJson(*result, !a.noTimings);

@@ -161,6 +161,8 @@ FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO
             return track;
         }
         track.q.push_back(ik.q);
+        track.tip.push_back(tip);
+        track.links.push_back(links);
         track.beta.push_back(beta);
         track.jointPenalty.push_back(jointLimitPenalty(finger, ik.q, setup.lambdaQ));
         track.normalPenalty.push_back(std::exp(setup.lambdaA * (beta - finger.contactAngle - setup.theta)));
@@ -197,7 +199,6 @@ void evaluateCandidate(const EvaluationSetup& setup, const Pose& X_HO_start, int
     for (std::size_t i = 0; i < n; ++i)
         forces.tauMax[i] = setup.fingers[i]->effort();
 
-    std::vector<std::vector<Pose>> links(n);
     for (int t = 0; t < nt; ++t) {
         if (t == palmVia) {
             reject(Rejection::PalmCollision, t, palmDetail);
@@ -209,33 +210,29 @@ void evaluateCandidate(const EvaluationSetup& setup, const Pose& X_HO_start, int
                 return;
             }
         }
+        if (t == 0 && c.qualityEpsilon <= 0.0) {
+            reject(Rejection::NotForceClosure, t, "the grasp is not force closure");
+            return;
+        }
         const Pose X_HO = applyMotion(X_HO_start, setup.via[static_cast<std::size_t>(t)]);
-        for (std::size_t i = 0; i < n; ++i)
-            links[i] = linkPoses(*setup.fingers[i], tracks[i]->q[static_cast<std::size_t>(t)]);
         for (std::size_t i = 0; i < n; ++i) {
             for (std::size_t j = i + 1; j < n; ++j) {
-                if (auto hit = setup.collision.fingerVsFinger(setup.fingerIndices[i], links[i], setup.fingerIndices[j],
-                                                              links[j])) {
+                if (auto hit = setup.collision.fingerVsFinger(setup.fingerIndices[i], tracks[i]->links[static_cast<std::size_t>(t)],
+                                                              setup.fingerIndices[j], tracks[j]->links[static_cast<std::size_t>(t)])) {
                     reject(Rejection::FingerFinger, t,
                            setup.fingers[i]->name + " and " + setup.fingers[j]->name + " collide (" + *hit + ")");
                     return;
                 }
             }
         }
-        if (t == 0 && c.qualityEpsilon <= 0.0) {
-            reject(Rejection::NotForceClosure, t, "the grasp is not force closure");
-            return;
-        }
 
         // Contact forces balancing the external wrench, and the joint torques they need.
-        std::vector<FingertipState> tips(n);
         for (std::size_t i = 0; i < n; ++i) {
             const GraspContact& gc = c.contacts[i];
-            tips[i] = fingertip(*setup.fingers[i], tracks[i]->q[static_cast<std::size_t>(t)]);
             const Vec3 p_H = X_HO * gc.p_O;
             forces.p[i] = p_H - X_HO.translation();
             forces.n[i] = X_HO.linear() * gc.n_O;
-            forces.J[i] = contactJacobian(tips[i], p_H);
+            forces.J[i] = contactJacobian(tracks[i]->tip[static_cast<std::size_t>(t)], p_H);
         }
         const ForceSolution sol = setup.frictionForces ? solveFrictionForces(forces) : solveMinNormForces(forces);
         if (!sol.solved) {

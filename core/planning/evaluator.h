@@ -49,6 +49,8 @@ struct FingerTrack {
     bool reachableAtStart = false;         ///< IK succeeded and no finger–object collision at via 0
     bool feasibleAtStart = false;          ///< and the normal is feasible at via 0
     std::vector<Eigen::VectorXd> q;        ///< per via point up to the failure
+    std::vector<FingertipState> tip;       ///< fingertip state per via point
+    std::vector<std::vector<Pose>> links;  ///< link poses per via point
     std::vector<double> beta;              ///< angle pad normal–object normal, per via
     std::vector<double> jointPenalty;      ///< P_q of this finger, per via
     std::vector<double> normalPenalty;     ///< P_a of this finger, per via
@@ -66,9 +68,9 @@ int palmCollisionVia(const EvaluationSetup& setup, const Pose& X_HO_start, std::
 FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO_start, const Vec3& p_O,
                         const Vec3& n_O);
 
-/// Completes a candidate from its finger tracks: palm, per-finger failures, finger–finger
-/// collision, force closure (Q_g given), forces and torques at each via point, in that order per
-/// via point; fills rejection, via, detail, penaltyWithoutFc and the parts except fc. With
+/// Completes a candidate from its finger tracks: palm, per-finger failures, force closure (Q_g
+/// given; at via point 0), finger–finger collision, forces and torques, in that order per via
+/// point; fills rejection, via, detail, penaltyWithoutFc and the parts except fc. With
 /// `record`, fills per-via details.
 void evaluateCandidate(const EvaluationSetup& setup, const Pose& X_HO_start, int palmVia,
                        const std::string& palmDetail, const std::vector<const FingerTrack*>& tracks,

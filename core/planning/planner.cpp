@@ -452,7 +452,14 @@ private:
                 ++out.qualityEvaluations;
             }
             c.qualityEpsilon = cached->second;
-            evaluateCandidate(m_setup, pose.X_HO, palmVia, palmDetail, ptrs, c, false);
+            if (c.qualityEpsilon <= 0.0) {
+                // Force closure is checked first at the start, before anything pose-dependent.
+                c.rejection = Rejection::NotForceClosure;
+                c.rejectedAtVia = 0;
+                c.detail = "the grasp is not force closure";
+            } else {
+                evaluateCandidate(m_setup, pose.X_HO, palmVia, palmDetail, ptrs, c, false);
+            }
             ++out.evaluations;
             ++pose.evaluatedCandidates;
             ++out.rejections[static_cast<std::size_t>(c.rejection)];
