@@ -170,12 +170,11 @@ ForceSolution solveMinNormForces(const ForceProblem& problem)
     return solution;
 }
 
-ForceSolution solveFrictionForces(const ForceProblem& problem)
+namespace {
+
+ForceSolution solveFrictionLp(const ForceProblem& problem)
 {
     ForceSolution solution;
-    solution.failure = checkProblem(problem);
-    if (!solution.failure.empty())
-        return solution;
     const int rows = wrenchRows(problem);
     const Eigen::MatrixXd G = graspMatrix(problem.p, problem.friction.planar);
     const Eigen::VectorXd wrench = externalWrench(problem);
@@ -342,6 +341,24 @@ ForceSolution solveFrictionForces(const ForceProblem& problem)
     completeSolution(problem, G, wrench, solution);
     // Clp's primal tolerance (1e-7 on the unit wrench) bounds the residual.
     solution.solved = true;
+    return solution;
+}
+
+} // namespace
+
+ForceSolution solveFrictionForces(const ForceProblem& problem)
+{
+    ForceSolution solution;
+    solution.failure = checkProblem(problem);
+    if (!solution.failure.empty())
+        return solution;
+    try {
+        return solveFrictionLp(problem);
+    } catch (const CoinError& error) {
+        solution.failure = text("the force LP failed: ", error.message());
+    } catch (const std::exception& error) {
+        solution.failure = text("the force LP failed: ", error.what());
+    }
     return solution;
 }
 

@@ -79,11 +79,19 @@ bool fullAffineRank(const WrenchMap& wrenches)
 bool provablyOutside(const WrenchMap& wrenches)
 {
     constexpr int kIterations = 128;
-    using Small = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+    using Small = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>; // on the stack
+    const Eigen::Index count = wrenches.cols();
     Small x = wrenches.rowwise().mean();
     for (int iteration = 0; iteration < kIterations; ++iteration) {
         Eigen::Index support = 0;
-        const double lowest = (wrenches.transpose() * x).minCoeff(&support);
+        double lowest = wrenches.col(0).dot(x);
+        for (Eigen::Index c = 1; c < count; ++c) {
+            const double value = wrenches.col(c).dot(x);
+            if (value < lowest) {
+                lowest = value;
+                support = c;
+            }
+        }
         if (lowest > 0.0)
             return true;
         const Small step = x - wrenches.col(support);
