@@ -359,7 +359,9 @@ HeatMapWidget::Layout HeatMapWidget::layoutFor(const QSize& size) const
     const QFontMetricsF fm(font());
     const double line = fm.height();
     const double left = fm.horizontalAdvance(QStringLiteral("−0.000")) + line + 16;
-    const double right = 24 + 18 + 6 + fm.horizontalAdvance(QStringLiteral("00.000")) + line + 8;
+    // Room for the colour bar with its labels and title, and for the legend beneath it.
+    const double right = std::max(24 + 18 + 6 + fm.horizontalAdvance(QStringLiteral("00.000")) + line + 8,
+                                  24 + line + 4 + fm.horizontalAdvance(tr("no valid grasp")) + 8);
     const double top = 2 * line + 14;
     const double bottom = 2 * line + 16;
     const QRectF area(left, top, std::max(10.0, size.width() - left - right), std::max(10.0, size.height() - top - bottom));

@@ -44,7 +44,7 @@ Task longTask(const Task& problem1)
     t.region.automatic = false;
     t.region.min = Vec3(-1.0, 0.3, 0.0);
     t.region.max = Vec3(1.0, 2.3, 0.0);
-    t.region.step = Vec3(0.01, 0.01, 0.01);
+    t.region.step = Vec3(0.05, 0.05, 0.05);
     t.region.rpyMin = Vec3(0, 0, -1.5);
     t.region.rpyMax = Vec3(0, 0, 1.5);
     t.region.rpyStep = Vec3(0, 0, 0.1);
@@ -190,7 +190,8 @@ void TestPlanningJob::cancelIsQuickAndPartial()
            && (progress.isEmpty() || progress.last().at(0).toString() != PlanningJob::stageText(QStringLiteral("planning"))))
         QTest::qWait(10);
     QTest::qWait(200);
-    QVERIFY2(job.isRunning(), "the long task ended before it could be cancelled");
+    QVERIFY2(job.isRunning(), qPrintable(QStringLiteral("the long task ended before it could be cancelled: %1")
+                                             .arg(failed.isEmpty() ? QStringLiteral("finished") : failed.at(0).at(0).toString())));
     QElapsedTimer timer;
     timer.start();
     job.cancel();
