@@ -290,10 +290,10 @@ Vec3 surfaceCentroid(const TriangleMesh& mesh)
     return area > 0.0 ? Vec3(c / area) : Vec3::Zero();
 }
 
-bool insideClosedMesh(const TriangleMesh& mesh, const Vec3& p)
+namespace {
+
+int rayCrossings(const TriangleMesh& mesh, const Vec3& p, const Vec3& d)
 {
-    // An oblique direction, so that rays rarely graze the edges of axis-aligned meshes.
-    const Vec3 d = Vec3(0.5773502691896258, 0.5776391, 0.5770614).normalized();
     int hits = 0;
     for (const Eigen::Vector3i& t : mesh.triangles) {
         const Vec3& a = mesh.vertices[static_cast<std::size_t>(t[0])];
@@ -314,7 +314,21 @@ bool insideClosedMesh(const TriangleMesh& mesh, const Vec3& p)
         if (e2.dot(q) / det > 0.0)
             ++hits;
     }
-    return hits % 2 == 1;
+    return hits;
+}
+
+} // namespace
+
+bool insideClosedMesh(const TriangleMesh& mesh, const Vec3& p)
+{
+    // Three oblique rays vote, so that a ray grazing an edge or a vertex cannot decide alone.
+    static const Vec3 directions[3] = {Vec3(0.5773502691896258, 0.5776391, 0.5770614).normalized(),
+                                       Vec3(-0.6123724, 0.3535534, 0.7071068).normalized(),
+                                       Vec3(0.2672612, -0.8017837, -0.5345225).normalized()};
+    int votes = 0;
+    for (const Vec3& d : directions)
+        votes += rayCrossings(mesh, p, d) % 2;
+    return votes >= 2;
 }
 
 } // namespace dexplan

@@ -47,7 +47,7 @@ TriangleMesh repairObjectMesh(const TriangleMesh& mesh, MeshRepairReport& report
 /// Area-weighted centroid of the surface (m), a fallback centre when the mesh is not closed.
 Vec3 surfaceCentroid(const TriangleMesh& mesh);
 
-/// True if p lies inside the closed triangle mesh (ray parity along a fixed oblique direction).
+/// True if p lies inside the closed triangle mesh (ray parity, the majority of three oblique rays).
 bool insideClosedMesh(const TriangleMesh& mesh, const Vec3& p);
 
 } // namespace dexplan

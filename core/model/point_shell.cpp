@@ -198,15 +198,22 @@ PointShell sampleMeshSurface(const TriangleMesh& mesh_O, double spacing, std::si
             box.push_back(part.bounds());
             closed.push_back(part.boundaryOrNonManifoldEdges() == 0 ? 1 : 0);
         }
+        // Tested a quarter spacing outside the sample's own face: the faces where pieces touch
+        // (convex decompositions leave sub-millimetre gaps there) are dropped, while where two
+        // pieces share a face plane the samples of both stay (the face is on the surface). A hair
+        // outside too, for samples just inside a thin piece.
+        const double nudges[2] = {0.25 * s, 1e-6 * mesh.bounds().diagonal().norm()};
         Sampled kept;
         for (std::size_t i = 0; i < sampled.points.size(); ++i) {
-            const Vec3& p = sampled.points[i];
             const std::size_t own = static_cast<std::size_t>(piece[sampled.triangle[i]]);
             bool inside = false;
-            for (std::size_t k = 0; k < parts.size() && !inside; ++k)
-                inside = k != own && closed[k] && box[k].contains(p) && insideClosedMesh(parts[k], p);
+            for (const double nudge : nudges) {
+                const Vec3 p = sampled.points[i] - nudge * sampled.normals[i];
+                for (std::size_t k = 0; k < parts.size() && !inside; ++k)
+                    inside = k != own && closed[k] && box[k].contains(p) && insideClosedMesh(parts[k], p);
+            }
             if (!inside) {
-                kept.points.push_back(p);
+                kept.points.push_back(sampled.points[i]);
                 kept.normals.push_back(sampled.normals[i]);
                 kept.triangle.push_back(sampled.triangle[i]);
             }

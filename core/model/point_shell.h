@@ -28,7 +28,8 @@ struct PointShell {
 /// least `spacing` between them and the nearest neighbour is typically 1 to 1.5 × `spacing` away.
 /// Normals are the negated outward face normals. The winding need not be consistent: the mesh is
 /// welded and oriented first (see orientOutward()). On a mesh of several closed pieces (a convex
-/// decomposition), samples inside another piece are dropped: they are not on the object's surface.
+/// decomposition), a sample is dropped if a point a quarter spacing outside it lies inside another
+/// piece: it is inside the object or on a face where two pieces touch, not on the object's surface.
 PointShell sampleMeshSurface(const TriangleMesh& mesh_O, double spacing, std::size_t maxPoints);
 
 /// Samples of a box of full extents `size` (m) centred at the origin: a cell-centred grid on each

@@ -158,6 +158,12 @@ public:
             what = "JSON syntax error in " + m[1].str() + ": " + m.suffix().str();
         else
             what = "JSON syntax error: " + what;
+        // Hints for the two mistakes people make most in hand-written JSON.
+        if (what.find("unexpected string literal") != std::string::npos)
+            what += " (is a comma missing before it?)";
+        if (what.find("invalid literal") != std::string::npos && !lastToken.empty()
+            && (lastToken.back() == 'N' || lastToken.back() == 'I'))
+            what += " (JSON has no NaN or Infinity: numbers must be finite)";
         error = Error{"", place, what};
         return false;
     }
@@ -1036,11 +1042,16 @@ std::string boolText(bool b)
     return b ? "true" : "false";
 }
 
+// Relative to the task's folder when both share a folder below the root (a project tree), so
+// that the tree can move; absolute otherwise (/opt/... from /home/...).
 std::string pathText(const fs::path& p, const fs::path& folder)
 {
     if (p.is_absolute() && folder.is_absolute()) {
+        auto a = p.begin(), b = folder.begin();
+        const bool sameTop = a != p.end() && b != folder.end() && *a == *b && ++a != p.end() && ++b != folder.end()
+            && *a == *b;
         const fs::path rel = p.lexically_relative(folder);
-        if (!rel.empty())
+        if (sameTop && !rel.empty())
             return jsonString(rel.generic_string());
     }
     return jsonString(p.generic_string());
@@ -1095,8 +1106,11 @@ std::string formatNumber(double v)
 {
     if (v == 0.0)
         return "0";
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    char buf[400];
+    // Plain decimals read best in the range people type (0.0001, 20000); exponents outside it.
+    const double a = std::abs(v);
+    const auto format = a >= 1e-5 && a < 1e15 ? std::chars_format::fixed : std::chars_format::general;
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, format);
     return std::string(buf, r.ptr);
 }
 
