@@ -277,6 +277,8 @@ void HeatMapWidget::rebuildView()
             continue;
         if (m_orientation >= 0 && m_poseOrientation[std::size_t(k)] != m_orientation)
             continue;
+        if (!m_result->poses[std::size_t(k)].evaluated)
+            continue; // a stopped run: nothing is known there yet
         Cell& cell = m_cells[std::size_t(c[std::size_t(h)] * ny + c[std::size_t(v)])];
         const double p = m_result->poses[std::size_t(k)].bestPenalty;
         const double value = std::isfinite(p) ? p : kInf;
@@ -468,6 +470,8 @@ QString HeatMapWidget::tooltipAt(const QPointF& point, const QSize& size) const
                     + tr("grasp %1").arg(QString::fromStdString(m_result->candidates[std::size_t(p.bestCandidate)].name));
     } else {
         text += QLatin1Char('\n') + tr("no valid grasp (reached %1)").arg(ResultText::poseSetSymbol(p.set));
+        if (p.rejection != Rejection::None)
+            text += QLatin1Char('\n') + ResultText::rejection(p.rejection);
     }
     if (orientationCount() > 1) {
         text += QLatin1Char('\n')

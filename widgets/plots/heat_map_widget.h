@@ -21,7 +21,8 @@ class HeatMapCanvas;
 
 /// The best P of every sampled start position over two chosen axes of H (like the paper's
 /// Fig. 12): one cell per position, coloured along a colour bar (low P is best), cells without a
-/// valid grasp hatched grey, the lowest cell in view marked. For spatial results a slice of the
+/// valid grasp hatched grey, the lowest cell in view marked; poses a stopped run did not reach
+/// are left blank. For spatial results a slice of the
 /// third axis and one orientation (or the best over all orientations) are chosen. The colour
 /// scale spans the whole result, so that slices compare.
 class HeatMapWidget : public QWidget {

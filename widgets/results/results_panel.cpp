@@ -98,7 +98,6 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     m_poseView = makeTable(m_tabs);
     m_poseView->setModel(m_poseSort);
     m_poseView->sortByColumn(StartPoseTableModel::Index, Qt::AscendingOrder);
-    m_poseView->horizontalHeader()->setStretchLastSection(false);
     m_tabs->addTab(m_poseView, tr("Start poses"));
 
     // Candidates, with their filter.
@@ -280,8 +279,11 @@ QString ResultsPanel::summaryText() const
     if (r.bestPose >= 0 && r.bestPose < int(r.poses.size()))
         parts << tr("best P = %1 at start pose #%2").arg(ResultText::penalty(r.poses[std::size_t(r.bestPose)].bestPenalty)).arg(r.bestPose);
     parts << tr("%1 s").arg(locale.toString(r.elapsedSeconds, 'f', 1));
-    if (r.partial)
-        parts << tr("partial: the run was stopped");
+    if (r.partial) {
+        const auto evaluated = std::count_if(r.poses.begin(), r.poses.end(),
+                                             [](const StartPoseResult& p) { return p.evaluated; });
+        parts << tr("partial: the run was stopped after %1 of %2 start poses").arg(evaluated).arg(r.poses.size());
+    }
     QString text = parts.join(QStringLiteral(" · "));
 
     QStringList reasons;

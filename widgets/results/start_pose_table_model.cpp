@@ -53,12 +53,14 @@ QVariant StartPoseTableModel::data(const QModelIndex& index, int role) const
     if (role == CandidateIndexRole)
         return pose.bestCandidate;
     if (role == Qt::TextAlignmentRole) {
-        if (column == Set || column == BestGrasp)
+        if (column == Set || column == BestGrasp || column == Reason)
             return QVariant::fromValue(Qt::AlignLeft | Qt::AlignVCenter);
         return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
     }
     if (role == Qt::ToolTipRole && column == Set)
-        return ResultText::poseSet(pose.set);
+        return pose.evaluated ? ResultText::poseSet(pose.set) : tr("The run stopped before this pose");
+    if (role == Qt::ToolTipRole && column == Reason)
+        return QString::fromStdString(pose.detail);
     if (role == Qt::ForegroundRole && pose.set != PoseSet::XFinal)
         return QBrush(QPalette().color(QPalette::Disabled, QPalette::Text));
 
@@ -75,6 +77,7 @@ QVariant StartPoseTableModel::data(const QModelIndex& index, int role) const
         case BestPenalty: return pose.bestPenalty;
         case BestGrasp: return best ? QString::fromStdString(best->name) : QString();
         case ValidGrasps: return pose.validCandidates;
+        case Reason: return pose.evaluated ? int(pose.rejection) : -1;
         default: return {};
         }
     }
@@ -88,10 +91,20 @@ QVariant StartPoseTableModel::data(const QModelIndex& index, int role) const
     case Roll: return ResultText::degreesFromRad(pose.rpy.x());
     case Pitch: return ResultText::degreesFromRad(pose.rpy.y());
     case Yaw: return ResultText::degreesFromRad(pose.rpy.z());
-    case Set: return ResultText::poseSetSymbol(pose.set);
+    case Set: return pose.evaluated ? ResultText::poseSetSymbol(pose.set) : QStringLiteral("—");
     case BestPenalty: return ResultText::penalty(pose.bestPenalty);
     case BestGrasp: return best ? QString::fromStdString(best->name) : QStringLiteral("—");
     case ValidGrasps: return tr("%1 of %2").arg(pose.validCandidates).arg(pose.evaluatedCandidates);
+    case Reason: {
+        if (!pose.evaluated)
+            return tr("not evaluated (stopped)");
+        if (pose.rejection == Rejection::None)
+            return QString();
+        QString text = ResultText::rejection(pose.rejection);
+        if (pose.rejectedAtVia >= 0)
+            text += tr(" at via point %1").arg(pose.rejectedAtVia);
+        return text;
+    }
     default: return {};
     }
 }
@@ -108,6 +121,7 @@ QVariant StartPoseTableModel::headerData(int section, Qt::Orientation orientatio
         case Set: return tr("The most the pose reached: X ⊇ X_reach ⊇ X_feas ⊇ X_final");
         case BestPenalty: return tr("Lowest penalty P over the valid grasps (lower is better)");
         case ValidGrasps: return tr("Valid grasps of those evaluated");
+        case Reason: return tr("Without a valid grasp: why the grasp that got furthest failed");
         default: return {};
         }
     }
@@ -125,6 +139,7 @@ QVariant StartPoseTableModel::headerData(int section, Qt::Orientation orientatio
     case BestPenalty: return tr("Best P");
     case BestGrasp: return tr("Best grasp");
     case ValidGrasps: return tr("Valid grasps");
+    case Reason: return tr("Why none");
     default: return {};
     }
 }

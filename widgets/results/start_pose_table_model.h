@@ -9,11 +9,12 @@
 namespace dexplan::ui {
 
 /// Table of a result's sampled start poses: position (m) and rpy (deg) in H, the set reached,
-/// the best P and the best grasp. One row per PlanResult::poses entry, in the result's order.
+/// the best P and the best grasp, or why no grasp is valid. One row per PlanResult::poses entry,
+/// in the result's order.
 class StartPoseTableModel : public QAbstractTableModel {
     Q_OBJECT
 public:
-    enum Column { Index, X, Y, Z, Roll, Pitch, Yaw, Set, BestPenalty, BestGrasp, ValidGrasps, ColumnCount };
+    enum Column { Index, X, Y, Z, Roll, Pitch, Yaw, Set, BestPenalty, BestGrasp, ValidGrasps, Reason, ColumnCount };
 
     explicit StartPoseTableModel(QObject* parent = nullptr);
 

@@ -62,6 +62,12 @@ inline std::shared_ptr<PlanResult> makeSampleResult()
             pose.gridIndex = {ix, iy, 0};
             pose.bestPenalty = cellPenalty(ix, iy);
             pose.set = std::isfinite(pose.bestPenalty) ? PoseSet::XFinal : PoseSet::XReach;
+            pose.evaluated = true;
+            if (!std::isfinite(pose.bestPenalty)) {
+                pose.rejection = Rejection::FingerCollision;
+                pose.rejectedAtVia = 1;
+                pose.detail = "left_distal collides with the object";
+            }
             pose.evaluatedCandidates = 2;
             pose.validCandidates = std::isfinite(pose.bestPenalty) ? 1 : 0;
             r->poses.push_back(pose);

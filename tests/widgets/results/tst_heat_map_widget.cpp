@@ -31,6 +31,7 @@ std::shared_ptr<PlanResult> makeSpatialResult()
                     if (ix == 1 && iy == 1 && iz == 1 && io == 1)
                         p.bestPenalty = std::numeric_limits<double>::infinity();
                     p.set = std::isfinite(p.bestPenalty) ? PoseSet::XFinal : PoseSet::XFeas;
+                    p.evaluated = true;
                     r->poses.push_back(p);
                 }
     return r;
@@ -74,6 +75,7 @@ private slots:
     void spatialSlicesAndOrientations_data();
     void spatialSlicesAndOrientations();
     void clickEmitsPose();
+    void posesNotEvaluatedAreBlank();
 };
 
 void TestHeatMapWidget::colourMapEnds()
@@ -254,6 +256,31 @@ void TestHeatMapWidget::clickEmitsPose()
     QTest::mouseClick(canvas, Qt::LeftButton, {}, r.center().toPoint());
     QCOMPARE(spy.count(), 1);
     QCOMPARE(spy.at(0).at(0).toInt(), target);
+}
+
+void TestHeatMapWidget::posesNotEvaluatedAreBlank()
+{
+    auto result = test::makeSampleResult();
+    // A stopped run: the last column of x was never reached.
+    for (int iy = 0; iy < test::kGridY; ++iy) {
+        StartPoseResult& p = result->poses[std::size_t(test::poseIndex(3, iy))];
+        p.evaluated = false;
+        p.bestPenalty = std::numeric_limits<double>::infinity();
+        p.set = PoseSet::X;
+    }
+    HeatMapWidget widget;
+    widget.setResult(result);
+    const QSize size(640, 480);
+    const QImage image = widget.renderToImage(size);
+    for (int iy = 0; iy < test::kGridY; ++iy) {
+        const QRectF r = widget.cellRectForPose(test::poseIndex(3, iy), size);
+        QVERIFY(!r.isEmpty()); // the grid still has its place
+        QCOMPARE(widget.poseAt(r.center(), size), -1);
+        QCOMPARE(pixel(image, nearCorner(r)), QColor(Qt::white));
+    }
+    // An evaluated pose without a valid grasp is still hatched.
+    QVERIFY(isGrey(pixel(image, nearCorner(widget.cellRectForPose(test::poseIndex(0, 0), size)))));
+    QVERIFY(pixel(image, nearCorner(widget.cellRectForPose(test::poseIndex(0, 0), size))) != QColor(Qt::white));
 }
 
 QTEST_MAIN(TestHeatMapWidget)

@@ -23,6 +23,8 @@ private slots:
     void startPoseHeaders();
     void startPoseValues_data();
     void startPoseValues();
+    void startPoseReasons_data();
+    void startPoseReasons();
     void candidateValues_data();
     void candidateValues();
     void sortByPenalty_data();
@@ -114,6 +116,36 @@ void TestResultModels::startPoseValues()
         QCOMPARE(value(StartPoseTableModel::BestPenalty, Qt::DisplayRole).toString(), QStringLiteral("—"));
     }
     QCOMPARE(value(0, PoseIndexRole).toInt(), row);
+}
+
+void TestResultModels::startPoseReasons_data()
+{
+    QTest::addColumn<int>("pose");
+    QTest::addColumn<bool>("evaluated");
+    QTest::addColumn<QString>("reason");
+    QTest::addColumn<QString>("set");
+    QTest::newRow("valid") << test::kOptimumPose << true << QString() << QStringLiteral("X_final");
+    QTest::newRow("rejected") << test::poseIndex(0, 0) << true
+                              << ResultText::rejection(Rejection::FingerCollision) + QStringLiteral(" at via point 1")
+                              << QStringLiteral("X_reach");
+    QTest::newRow("not evaluated") << test::poseIndex(1, 1) << false << QStringLiteral("not evaluated (stopped)")
+                                   << QStringLiteral("—");
+}
+
+void TestResultModels::startPoseReasons()
+{
+    QFETCH(int, pose);
+    QFETCH(bool, evaluated);
+    QFETCH(QString, reason);
+    QFETCH(QString, set);
+    auto result = test::makeSampleResult();
+    result->poses[std::size_t(pose)].evaluated = evaluated;
+    StartPoseTableModel model;
+    model.setResult(result);
+    QCOMPARE(model.data(model.index(pose, StartPoseTableModel::Reason)).toString(), reason);
+    QCOMPARE(model.data(model.index(pose, StartPoseTableModel::Set)).toString(), set);
+    QCOMPARE(model.data(model.index(pose, StartPoseTableModel::Reason), Qt::ToolTipRole).toString(),
+             QString::fromStdString(result->poses[std::size_t(pose)].detail));
 }
 
 void TestResultModels::candidateValues_data()

@@ -83,8 +83,11 @@ void TestResultsPanel::summaryNamesCountsAndReasons()
     QVERIFY(!panel.summaryText().contains(QStringLiteral("partial")));
     auto partial = test::makeSampleResult();
     partial->partial = true;
+    for (int k = 5; k < int(partial->poses.size()); ++k)
+        partial->poses[std::size_t(k)].evaluated = false;
     panel.setResult(partial);
-    QVERIFY(panel.summaryText().contains(QStringLiteral("partial")));
+    QVERIFY2(panel.summaryText().contains(QStringLiteral("partial: the run was stopped after 5 of 12 start poses")),
+             qPrintable(panel.summaryText()));
 }
 
 void TestResultsPanel::planarHidesSpatialColumns()
