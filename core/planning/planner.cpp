@@ -523,7 +523,7 @@ private:
 namespace detail {
 
 /// Re-evaluates a kept candidate with per-via details.
-void recordDetails(const EvaluationSetup& setup, const Pose& X_HO_start, CandidateResult& c)
+void recordDetails(const EvaluationSetup& setup, const Pose& X_HO_start, double maxQuality, CandidateResult& c)
 {
     const std::size_t n = c.contacts.size();
     std::vector<FingerTrack> tracks(n);
@@ -534,14 +534,8 @@ void recordDetails(const EvaluationSetup& setup, const Pose& X_HO_start, Candida
     }
     std::string palmDetail;
     const int palmVia = palmCollisionVia(setup, X_HO_start, &palmDetail);
-    const double fc = c.parts.fc;
     evaluateCandidate(setup, X_HO_start, palmVia, palmDetail, ptrs, c, true);
-    c.parts.fc = fc;
-    if (c.valid() && !c.via.empty()) {
-        const double perVia = fc / static_cast<double>(c.via.size());
-        for (ViaPointResult& v : c.via)
-            v.parts.fc = perVia;
-    }
+    applyQualityPenalty(setup.viaCount(), maxQuality, c);
 }
 
 } // namespace detail
@@ -656,7 +650,7 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
     detail::finish(setup.viaCount(), candidates, result, topK, keepAll, options.shardCount > 1);
     for (CandidateResult& c : result.candidates)
         if (c.valid())
-            detail::recordDetails(setup, result.poses[static_cast<std::size_t>(c.startPose)].X_HO, c);
+            detail::recordDetails(setup, result.poses[static_cast<std::size_t>(c.startPose)].X_HO, result.maxQuality, c);
     result.elapsedSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return result;
 }

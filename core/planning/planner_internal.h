@@ -22,7 +22,7 @@ bool furtherThan(const CandidateResult& a, int via, Rejection reason);
 /// be a pose's best or among the top K once slices are merged and max Q can only grow.
 void finish(int viaCount, std::vector<CandidateResult>& candidates, PlanResult& result, int topK, bool keepAll,
             bool forMerge);
-void recordDetails(const EvaluationSetup& setup, const Pose& X_HO_start, CandidateResult& candidate);
+void recordDetails(const EvaluationSetup& setup, const Pose& X_HO_start, double maxQuality, CandidateResult& candidate);
 } // namespace detail
 
 } // namespace dexplan

@@ -140,7 +140,7 @@ Expected<PlanResult> planReference(const LoadedTask& loaded, const HandMaps& map
     detail::finish(setup.viaCount(), candidates, result, topK, task.problem == 1 && !enumerate, options.shardCount > 1);
     for (CandidateResult& c : result.candidates)
         if (c.valid())
-            detail::recordDetails(setup, result.poses[static_cast<std::size_t>(c.startPose)].X_HO, c);
+            detail::recordDetails(setup, result.poses[static_cast<std::size_t>(c.startPose)].X_HO, result.maxQuality, c);
     result.elapsedSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return result;
 }

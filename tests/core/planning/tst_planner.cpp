@@ -1,0 +1,300 @@
+// The planner end to end on reduced instances of the paper's three problems: the fast path
+// against the reference evaluator, determinism over threads and slices, and the physics of the
+// reported via points.
+
+#include "core/kinematics/finger_kinematics.h"
+#include "core/maps/workspace_map.h"
+#include "core/model/hand_model.h"
+#include "core/model/object_model.h"
+#include "core/model/task.h"
+#include "core/planning/planner.h"
+#include "core/planning/result_io.h"
+
+#include <QTest>
+
+#include <cmath>
+#include <fstream>
+#include <thread>
+
+using namespace dexplan;
+
+namespace {
+
+const std::filesystem::path kTasks = std::filesystem::path(DEXPLAN_SAMPLES_DIR) / "tasks";
+
+/// A sample task, reduced so that the reference evaluator finishes quickly.
+Task reducedTask(const std::string& name)
+{
+    auto task = readTask(kTasks / name);
+    if (!task)
+        qFatal("%s", task.error().toString().c_str());
+    Task t = *task;
+    if (t.problem == 2) {
+        // A 3 × 2 × 2 block of the paper's box, two orientations about z.
+        t.region.max = t.region.min + 2.0 * t.region.step;
+        t.region.max.y() = t.region.min.y() + t.region.step.y();
+        t.region.max.z() = t.region.min.z() + t.region.step.z();
+        t.region.rpyMin = Vec3(0, 0, -10 * M_PI / 180);
+        t.region.rpyMax = Vec3(0, 0, 0);
+        t.region.rpyStep = Vec3(0, 0, 10 * M_PI / 180);
+        t.mapResolution = std::max(t.mapResolution, 0.004);
+    }
+    if (t.problem == 3 && t.planar()) {
+        t.region.step = Vec3(0.25, 0.25, 0.0);
+        t.object.spacing = std::max(t.object.spacing, 0.05);
+        t.viaPoints = std::min(t.viaPoints, 6);
+    }
+    return t;
+}
+
+struct Planned {
+    LoadedTask loaded;
+    std::shared_ptr<const HandMaps> maps;
+};
+
+Planned prepare(const Task& task)
+{
+    auto loaded = loadTask(task);
+    if (!loaded)
+        qFatal("%s", loaded.error().toString().c_str());
+    Planned p{std::move(*loaded), nullptr};
+    auto maps = prepareMaps(p.loaded, PlanOptions{}, StopCondition{}, {});
+    if (!maps)
+        qFatal("%s", maps.error().toString().c_str());
+    p.maps = *maps;
+    return p;
+}
+
+PlanResult run(const Planned& p, PlanOptions options)
+{
+    auto r = plan(p.loaded, *p.maps, options, StopCondition{}, {});
+    if (!r)
+        qFatal("%s", r.error().toString().c_str());
+    return *r;
+}
+
+} // namespace
+
+class TestPlanner : public QObject {
+    Q_OBJECT
+private slots:
+    void fastEqualsReference_data();
+    void fastEqualsReference();
+    void deterministicOverThreads_data();
+    void deterministicOverThreads();
+    void shardsMergeIntoOneRun();
+    void resultFileRoundTrip();
+    void viaPointsAreInEquilibrium();
+    void problem1MatchesThePaper();
+    void cancelGivesPartialResult();
+    void estimateRefusesHugeSearches();
+};
+
+void TestPlanner::fastEqualsReference_data()
+{
+    QTest::addColumn<QString>("task");
+    QTest::newRow("problem 1, 2-D") << "paper_problem1_2d.json";
+    QTest::newRow("problem 2, DLR/HIT II") << "paper_problem2_dlr.json";
+    QTest::newRow("problem 3, 2-D") << "paper_problem3_2d.json";
+}
+
+void TestPlanner::fastEqualsReference()
+{
+    QFETCH(QString, task);
+    const Planned p = prepare(reducedTask(task.toStdString()));
+    PlanOptions fast;
+    fast.threads = 2;
+    PlanOptions reference;
+    reference.reference = true;
+    const PlanResult a = run(p, fast);
+    const PlanResult b = run(p, reference);
+
+    QCOMPARE(a.poses.size(), b.poses.size());
+    QCOMPARE(a.maxQuality, b.maxQuality);
+    QCOMPARE(a.bestPose, b.bestPose);
+    int finals = 0;
+    for (std::size_t i = 0; i < a.poses.size(); ++i) {
+        QCOMPARE(poseSetId(a.poses[i].set), poseSetId(b.poses[i].set));
+        QCOMPARE(a.poses[i].validCandidates, b.poses[i].validCandidates);
+        if (std::isfinite(a.poses[i].bestPenalty)) {
+            QCOMPARE(a.poses[i].bestPenalty, b.poses[i].bestPenalty);
+            ++finals;
+        } else {
+            QVERIFY(!std::isfinite(b.poses[i].bestPenalty));
+        }
+    }
+    // The ranked valid candidates agree in order, name and score.
+    std::vector<const CandidateResult*> va, vb;
+    for (const auto& c : a.candidates)
+        if (c.valid())
+            va.push_back(&c);
+    for (const auto& c : b.candidates)
+        if (c.valid())
+            vb.push_back(&c);
+    QCOMPARE(va.size(), vb.size());
+    for (std::size_t i = 0; i < va.size(); ++i) {
+        QCOMPARE(va[i]->name, vb[i]->name);
+        QCOMPARE(va[i]->startPose, vb[i]->startPose);
+        QCOMPARE(va[i]->penalty(), vb[i]->penalty());
+    }
+    QVERIFY2(finals > 0, "the reduced instance should have at least one valid start pose");
+}
+
+void TestPlanner::deterministicOverThreads_data()
+{
+    fastEqualsReference_data();
+}
+
+void TestPlanner::deterministicOverThreads()
+{
+    QFETCH(QString, task);
+    const Planned p = prepare(reducedTask(task.toStdString()));
+    PlanOptions one;
+    one.threads = 1;
+    PlanOptions two;
+    two.threads = 2;
+    const std::string a = resultToJson(run(p, one), false);
+    const std::string b = resultToJson(run(p, two), false);
+    QCOMPARE(a, b);
+    QCOMPARE(resultToJson(run(p, two), false), b);
+}
+
+void TestPlanner::shardsMergeIntoOneRun()
+{
+    const Planned p = prepare(reducedTask("paper_problem3_2d.json"));
+    const PlanResult whole = run(p, PlanOptions{});
+    std::vector<PlanResult> slices;
+    for (int k = 0; k < 3; ++k) {
+        PlanOptions o;
+        o.shardIndex = k;
+        o.shardCount = 3;
+        PlanResult s = run(p, o);
+        // Through the file format, as a cluster job would.
+        auto back = parseResult(resultToJson(s), "slice");
+        QVERIFY2(back.has_value(), back ? "" : back.error().toString().c_str());
+        slices.push_back(std::move(*back));
+    }
+    auto merged = mergeResults(slices);
+    QVERIFY2(merged.has_value(), merged ? "" : merged.error().toString().c_str());
+    const std::string a = resultToJson(*merged, false), b = resultToJson(whole, false);
+    if (a != b) {
+        std::ofstream("merged.json") << a;
+        std::ofstream("whole.json") << b;
+    }
+    QVERIFY2(a == b, "merged.json and whole.json differ (written to the working folder)");
+}
+
+void TestPlanner::resultFileRoundTrip()
+{
+    const Planned p = prepare(reducedTask("paper_problem1_2d.json"));
+    const PlanResult r = run(p, PlanOptions{});
+    const std::string text = resultToJson(r);
+    auto back = parseResult(text, "result.json");
+    QVERIFY2(back.has_value(), back ? "" : back.error().toString().c_str());
+    QCOMPARE(resultToJson(*back), text);
+
+    auto broken = parseResult(R"({"format": "dexplan-result", "version": 1, "problem": "one"})", "bad.json");
+    QVERIFY(!broken.has_value());
+    QCOMPARE(QString::fromStdString(broken.error().toString()), QString("bad.json: problem: expected an integer"));
+}
+
+void TestPlanner::viaPointsAreInEquilibrium()
+{
+    const Planned p = prepare(reducedTask("paper_problem1_2d.json"));
+    const PlanResult r = run(p, PlanOptions{});
+    const Task& task = *p.loaded.task;
+    const Vec3 fExt = task.externalForce(p.loaded.object->mass());
+    int checked = 0;
+    for (const CandidateResult& c : r.candidates) {
+        if (!c.valid())
+            continue;
+        QCOMPARE(static_cast<int>(c.via.size()), r.viaPoints);
+        double sum = 0.0;
+        for (const ViaPointResult& v : c.via) {
+            Vec3 force = fExt, torque = task.torqueExt;
+            for (std::size_t i = 0; i < v.fingers.size(); ++i) {
+                const FingerState& fs = v.fingers[i];
+                force += fs.force_H;
+                torque += (fs.contact_H - v.X_HO.translation()).cross(fs.force_H);
+                // τ = Jᵀ f with the contact point's Jacobian on the tip link.
+                const Finger& finger = p.loaded.hand->fingers()[static_cast<std::size_t>(p.loaded.fingers[i])];
+                const FingertipState tip = fingertip(finger, fs.q);
+                const Eigen::MatrixXd J = tip.Jc - (Eigen::Matrix3d() << 0, -(fs.contact_H - tip.center).z(),
+                                                    (fs.contact_H - tip.center).y(), (fs.contact_H - tip.center).z(), 0,
+                                                    -(fs.contact_H - tip.center).x(), -(fs.contact_H - tip.center).y(),
+                                                    (fs.contact_H - tip.center).x(), 0)
+                                                       .finished()
+                        * tip.Jw;
+                QVERIFY((J.transpose() * fs.force_H - fs.tau).norm() < 1e-9);
+                // The fingertip centre sits on the contact's normal at its radius.
+                QVERIFY(std::abs((fs.contact_H - tip.center).norm() - finger.tipRadius) < 1e-6);
+            }
+            QVERIFY2(force.norm() < 1e-8, qPrintable(QString::number(force.norm())));
+            if (r.planar)
+                QVERIFY(std::abs(torque.z()) < 1e-8);
+            else
+                QVERIFY(torque.norm() < 1e-8);
+            sum += v.parts.total();
+        }
+        QVERIFY(std::abs(sum - c.penalty()) < 1e-9);
+        ++checked;
+    }
+    QVERIFY(checked > 0);
+}
+
+void TestPlanner::problem1MatchesThePaper()
+{
+    // Every start pose at y = 0.5 collides with the palm during the downward motion.
+    const Planned p = prepare(reducedTask("paper_problem1_2d.json"));
+    const PlanResult r = run(p, PlanOptions{});
+    int palm = 0;
+    for (const StartPoseResult& pose : r.poses) {
+        if (std::abs(pose.position.y() - 0.5) < 1e-9) {
+            QVERIFY(pose.set != PoseSet::XFinal);
+            ++palm;
+        }
+    }
+    QCOMPARE(palm, 3);
+    for (const CandidateResult& c : r.candidates) {
+        const StartPoseResult& pose = r.poses[static_cast<std::size_t>(c.startPose)];
+        if (std::abs(pose.position.y() - 0.5) < 1e-9) {
+            QVERIFY(!c.valid());
+        }
+        if (c.valid()) {
+            QVERIFY(c.parts.q >= 0 && c.parts.a >= 0 && c.parts.fc >= 0 && c.parts.tau >= 0);
+            QVERIFY(c.parts.fc <= r.viaPoints + 1e-12);
+        }
+    }
+}
+
+void TestPlanner::cancelGivesPartialResult()
+{
+    const Planned p = prepare(reducedTask("paper_problem3_2d.json"));
+    StopCondition stop;
+    stop.cancel();
+    auto r = plan(p.loaded, *p.maps, PlanOptions{}, stop, {});
+    QVERIFY(r.has_value());
+    QVERIFY(r->partial);
+    for (const StartPoseResult& pose : r->poses)
+        QVERIFY(!pose.evaluated || pose.set != PoseSet::XFinal || pose.bestCandidate >= 0);
+}
+
+void TestPlanner::estimateRefusesHugeSearches()
+{
+    Task t = reducedTask("paper_problem3_2d.json");
+    t.region.step = Vec3(1e-4, 1e-4, 0.0);
+    auto loaded = loadTask(t);
+    QVERIFY(loaded.has_value());
+    PlanOptions o;
+    o.memoryLimitBytes = std::size_t(64) << 20;
+    const PlanEstimate e = estimatePlan(*loaded, o);
+    QVERIFY(e.startPoses > 100'000'000 / 100);
+    auto maps = prepareMaps(*loaded, o, StopCondition{}, {});
+    QVERIFY(maps.has_value());
+    auto r = plan(*loaded, **maps, o, StopCondition{}, {});
+    QVERIFY(!r.has_value());
+    QVERIFY(QString::fromStdString(r.error().message).contains("reduce the start region"));
+}
+
+QTEST_APPLESS_MAIN(TestPlanner)
+#include "tst_planner.moc"
