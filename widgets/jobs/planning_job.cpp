@@ -153,6 +153,7 @@ bool PlanningJob::launch(std::shared_ptr<const LoadedTask> loaded, std::shared_p
                 input = std::make_shared<const LoadedTask>(std::move(*result));
                 state->report("loading", 1.0);
             }
+            out.loaded = input;
             const int problem = input->task->problem;
             if (stop.stopRequested()) {
                 out.kind = Outcome::Kind::Cancelled;
@@ -232,6 +233,7 @@ void PlanningJob::onWorkerFinished()
     Outcome out = m_future.result();
     m_future = {};
     m_running = false;
+    m_loaded = std::move(out.loaded);
     switch (out.kind) {
     case Outcome::Kind::Finished:
         emit finished(std::move(out.result));

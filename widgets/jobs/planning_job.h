@@ -51,6 +51,10 @@ public:
     /// Seconds since the current (or last) run started.
     double elapsedSeconds() const;
 
+    /// The loaded task (hand, object) of the last run that got that far, or nullptr; set before
+    /// finished or cancelled is emitted, so that their receivers can draw the result.
+    const std::shared_ptr<const LoadedTask>& loadedTask() const { return m_loaded; }
+
     /// Readable, translated name of a core progress stage ("planning" → "Planning").
     static QString stageText(const QString& stage);
 
@@ -70,6 +74,7 @@ public:
     struct Outcome {
         enum class Kind { Finished, Failed, Cancelled } kind = Kind::Failed;
         std::shared_ptr<const PlanResult> result;
+        std::shared_ptr<const LoadedTask> loaded;
         std::string error;
         bool internal = false;         ///< error is an exception's what(), not a core Error
     };
@@ -85,6 +90,7 @@ private:
     bool m_running = false;
     QElapsedTimer m_elapsed;
     std::shared_ptr<ProgressState> m_progressState;
+    std::shared_ptr<const LoadedTask> m_loaded;
     QTimer m_progressTimer;
     QThreadPool m_pool;
     QFuture<Outcome> m_future;

@@ -42,7 +42,8 @@ public:
     void setResult(std::shared_ptr<const PlanResult> result);
     const std::shared_ptr<const PlanResult>& result() const { return m_result; }
 
-    /// Torque limits τ_max (N·m) per used finger and actuated DOF, for the via points' torque ratios.
+    /// Torque limits τ_max (N·m) per used finger and actuated DOF, for the via points' torque ratios
+    /// (ViaPointTableModel::torqueLimitsOf gives them from a hand).
     void setTorqueLimits(std::vector<std::vector<double>> limits);
 
     /// The summary line shown above the tabs.

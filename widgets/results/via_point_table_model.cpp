@@ -1,5 +1,6 @@
 #include "widgets/results/via_point_table_model.h"
 
+#include "core/model/hand_model.h"
 #include "widgets/results/result_roles.h"
 #include "widgets/results/result_text.h"
 
@@ -57,6 +58,21 @@ void ViaPointTableModel::setTorqueLimits(std::vector<std::vector<double>> limits
     beginResetModel();
     m_torqueLimits = std::move(limits);
     endResetModel();
+}
+
+std::vector<std::vector<double>> ViaPointTableModel::torqueLimitsOf(const HandModel& hand, const std::vector<int>& fingers)
+{
+    std::vector<std::vector<double>> limits;
+    const auto all = hand.fingers();
+    for (int f : fingers) {
+        std::vector<double> finger;
+        if (f >= 0 && f < int(all.size())) {
+            for (const FingerDof& dof : all[std::size_t(f)].dofs)
+                finger.push_back(dof.effort);
+        }
+        limits.push_back(std::move(finger));
+    }
+    return limits;
 }
 
 int ViaPointTableModel::fingerOfColumn(int column)

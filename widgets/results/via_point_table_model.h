@@ -7,6 +7,10 @@
 #include <memory>
 #include <vector>
 
+namespace dexplan {
+class HandModel;
+}
+
 namespace dexplan::ui {
 
 /// Table of the via points of one candidate: the object pose, P_t and its four parts, and per
@@ -30,6 +34,8 @@ public:
     int candidate() const { return m_candidate; }
     /// Torque limits τ_max (N·m) per used finger (in PlanResult::fingers order), per actuated DOF.
     void setTorqueLimits(std::vector<std::vector<double>> limits);
+    /// The torque limits of a hand's used fingers (indices into hand.fingers()), for setTorqueLimits.
+    static std::vector<std::vector<double>> torqueLimitsOf(const HandModel& hand, const std::vector<int>& fingers);
 
     /// The column of one finger's quantity.
     static int fingerColumn(int finger, FingerColumn kind) { return int(FirstFingerColumn) + finger * kFingerColumns + int(kind); }

@@ -1,6 +1,7 @@
 #include "core/model/task.h"
 #include "core/planning/planner.h"
 #include "widgets/jobs/planning_job.h"
+#include "widgets/results/via_point_table_model.h"
 
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -129,6 +130,12 @@ void TestPlanningJob::runsSampleTask()
     QCOMPARE(result->poses.size(), task->startPoses.size());
     QVERIFY(!result->candidates.empty());
     QVERIFY(!job.isRunning());
+    // The loaded task comes with the result: the hand's torque limits (1 N·m per joint) for the tables.
+    QVERIFY(job.loadedTask());
+    const auto limits = ViaPointTableModel::torqueLimitsOf(*job.loadedTask()->hand, job.loadedTask()->fingers);
+    QCOMPARE(limits.size(), task->fingers.size());
+    for (const auto& finger : limits)
+        QCOMPARE(finger, std::vector<double>({1.0, 1.0}));
 }
 
 void TestPlanningJob::runsLoadedTask()
