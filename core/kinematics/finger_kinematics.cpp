@@ -210,9 +210,10 @@ IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eige
             err = errTrial;
             mu = std::max(mu * 0.25, 1e-16);
             useNull = redundant;
+        } else if (useNull && nullStep.norm() > 0) {
+            useNull = false; // the null-space motion cost too much accuracy: retry with the primary task alone
         } else {
             mu = mu * 8.0 + 1e-12;
-            useNull = false; // retry with the primary task alone
             if (mu > 1e6)
                 break;
         }

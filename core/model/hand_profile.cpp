@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <optional>
@@ -22,6 +23,13 @@ std::string inQuotes(const std::string& s)
 }
 
 /// Line and column (1-based) of a byte offset in text.
+std::string num(double v)
+{
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    return buf;
+}
+
 std::string lineColumn(std::string_view text, std::size_t byte)
 {
     std::size_t line = 1, column = 1;
@@ -221,7 +229,7 @@ FingerProfile readFinger(const Json& v, const std::string& path, const std::stri
     f.tipCenter_L = r.vector3("tip_center");
     f.tipRadius = r.number("tip_radius");
     if (!r.error() && !(f.tipRadius > 0.0))
-        r.setError(r.fieldPath("tip_radius"), "expected a radius > 0 in m, found " + std::to_string(f.tipRadius));
+        r.setError(r.fieldPath("tip_radius"), "expected a radius > 0 in m, found " + num(f.tipRadius));
     const Vec3 n = r.vector3("pad_normal");
     if (!r.error()) {
         if (n.norm() < 1e-9)
@@ -232,7 +240,7 @@ FingerProfile readFinger(const Json& v, const std::string& path, const std::stri
     const double gammaDeg = r.number("contact_angle_deg");
     if (!r.error() && (gammaDeg < 0.0 || gammaDeg > 180.0))
         r.setError(r.fieldPath("contact_angle_deg"),
-                   "expected an angle in [0, 180] degrees, found " + std::to_string(gammaDeg));
+                   "expected an angle in [0, 180] degrees, found " + num(gammaDeg));
     f.contactAngle = gammaDeg * std::numbers::pi / 180.0;
     r.checkUnknown();
     error = r.error();

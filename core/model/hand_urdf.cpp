@@ -4,6 +4,7 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <mutex>
 #include <set>
 
@@ -90,6 +91,24 @@ Expected<UrdfDocument> parseUrdf(const std::string& text, const std::string& fil
         return fail(file, "", "not a URDF: expected a <robot> element at the top level");
     indexElements(robot, doc);
 
+    // Joints must name links that exist (urdfdom says so without saying where).
+    {
+        std::set<std::string> links(doc.linkOrder.begin(), doc.linkOrder.end());
+        for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+            const char* jointName = e->Attribute("name");
+            if (!jointName)
+                continue;
+            for (const char* role : {"parent", "child"}) {
+                const TiXmlElement* r = e->FirstChildElement(role);
+                const char* link = r ? r->Attribute("link") : nullptr;
+                if (link && !links.contains(link))
+                    return fail(file, jointPlace(doc, jointName),
+                                std::string(role) + " link " + inQuotes(link) + " is not defined (no <link name=\"" + link
+                                    + "\"> in the URDF)");
+            }
+        }
+    }
+
     // A link that is the child of two joints is a loop or a second parent; urdfdom keeps the last one silently.
     {
         std::map<std::string, std::string> parentJoint;
@@ -114,7 +133,9 @@ Expected<UrdfDocument> parseUrdf(const std::string& text, const std::string& fil
         doc.model = urdf::parseURDF(text);
         console_bridge::restorePreviousOutputHandler();
     }
-    doc.warnings = handler.warnings;
+    for (const std::string& w : handler.warnings)
+        if (std::find(doc.warnings.begin(), doc.warnings.end(), w) == doc.warnings.end())
+            doc.warnings.push_back(w);
     if (!doc.model || !handler.errors.empty()) {
         std::string why = handler.errors.empty() ? std::string("the URDF parser rejected the file")
                                                  : join(handler.errors, "; ");
