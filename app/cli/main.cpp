@@ -9,6 +9,7 @@
 #include "core/planning/planner.h"
 #include "core/planning/result_io.h"
 
+#include <chrono>
 #include <csignal>
 #include <unistd.h>
 #include <cstdio>
@@ -40,6 +41,7 @@ const char* kUsageText = R"(usage:
   dexplan-cli info TASK.json
   dexplan-cli plan TASK.json -o RESULT.json [options]
   dexplan-cli merge -o RESULT.json SLICE.json... [--top-k K]
+  dexplan-cli maps TASK.json [--cache DIR | --no-cache] [--threads N]
   dexplan-cli --version | --help
 
 plan options:
@@ -258,6 +260,38 @@ int plan(const PlanArgs& a)
     return valid > 0 ? kOk : kNoSolution;
 }
 
+int maps(const std::filesystem::path& file, const std::filesystem::path& cache, bool noCache, int threads)
+{
+    auto loaded = loadTask(file);
+    if (!loaded) {
+        std::cerr << "dexplan-cli: " << loaded.error().toString() << '\n';
+        return kInput;
+    }
+    PlanOptions options;
+    options.threads = threads;
+    options.cacheDir = noCache ? std::filesystem::path() : (cache.empty() ? defaultCacheDir() : cache);
+    std::vector<std::string> warnings;
+    const auto started = std::chrono::steady_clock::now();
+    auto built = prepareMaps(*loaded, options, g_stop, {}, &warnings);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (!built) {
+        std::cerr << "dexplan-cli: " << built.error().toString() << '\n';
+        return g_stop.stopRequested() ? kStopped : kInput;
+    }
+    for (const std::string& w : warnings)
+        std::cerr << "warning: " << w << '\n';
+    const HandMaps& m = **built;
+    std::cout << fmt::format("maps of {} at {} m voxels, {} in {:.3f} s\n", loaded->hand->name(), m.settings().voxelSize,
+                             m.fromCache() ? "read from the cache" : "built", seconds);
+    for (const FingerMap& f : m.fingers()) {
+        const Eigen::AlignedBox3d b = f.bounds();
+        std::cout << fmt::format("  {:<10} {:>9} voxels {:>8} samples  box ({:.4g}, {:.4g}, {:.4g}) .. ({:.4g}, {:.4g}, {:.4g}) m\n",
+                                 f.finger(), f.voxelCount(), f.sampleCount(), b.min().x(), b.min().y(), b.min().z(),
+                                 b.max().x(), b.max().y(), b.max().z());
+    }
+    return kOk;
+}
+
 int merge(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& output, int topK)
 {
     std::vector<PlanResult> shards;
@@ -398,6 +432,30 @@ int main(int argc, char** argv)
         if (a.output.empty())
             return usage("plan needs -o RESULT.json");
         return plan(a);
+    }
+    if (verb == "maps") {
+        std::filesystem::path task, cache;
+        bool noCache = false;
+        int threads = 0;
+        for (std::size_t i = 1; i < args.size(); ++i) {
+            if (args[i] == "--cache" && i + 1 < args.size())
+                cache = args[++i];
+            else if (args[i] == "--no-cache")
+                noCache = true;
+            else if (args[i] == "--threads" && i + 1 < args.size()) {
+                auto n = toInt(args[++i]);
+                if (!n || *n < 1) return usage("--threads needs a positive number");
+                threads = *n;
+            } else if (!args[i].empty() && args[i][0] == '-')
+                return usage("unknown option " + args[i]);
+            else if (task.empty())
+                task = args[i];
+            else
+                return usage("more than one task file given");
+        }
+        if (task.empty())
+            return usage("maps needs a task file");
+        return maps(task, cache, noCache, threads);
     }
     if (verb == "merge") {
         std::filesystem::path output;
