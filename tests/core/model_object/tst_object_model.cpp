@@ -59,6 +59,7 @@ private slots:
     void givenMassWins();
     void offCentreMassMovesTheFrame();
     void meshFromFileRepairsWinding();
+    void sampleMeshIsClosed();
     void meshVolumeMatchesPrimitive();
     void openMeshNeedsMass();
     void openMeshWithMassUsesSurfaceCentroid();
@@ -184,6 +185,31 @@ void TestObjectModel::meshFromFileRepairsWinding()
         (p.cwiseAbs() - Vec3::Constant(0.01)).cwiseAbs().minCoeff(&axis);
         QVERIFY(std::abs(std::abs(p[axis]) - 0.01) < 1e-8);
         QCOMPARE(n[axis], p[axis] > 0 ? -1.0 : 1.0);
+    }
+}
+
+void TestObjectModel::sampleMeshIsClosed()
+{
+    ObjectSpec spec;
+    spec.kind = ObjectKind::Mesh;
+    spec.mesh = std::filesystem::path(DEXPLAN_SAMPLES_DIR) / "objects/hex_prism.obj";
+    spec.spacing = 0.003;
+    const auto object = ObjectModel::create(spec);
+    QVERIFY2(object, object ? "" : object.error().toString().c_str());
+    QVERIFY(object->repairReport().closed());
+    QCOMPARE(object->repairReport().flippedTriangles, std::size_t(0));
+    // A regular hexagon of side a: area 3√3/2 a²; the prism is 0.04 tall.
+    const double volume = 3.0 * std::sqrt(3.0) / 2.0 * 0.015 * 0.015 * 0.04;
+    QVERIFY(std::abs(object->volume() / volume - 1.0) < 1e-6);
+    QVERIFY(object->X_MO().translation().norm() < 1e-9);
+    QVERIFY((object->bounds().sizes() - Vec3(0.03, 0.015 * std::sqrt(3.0), 0.04)).norm() < 1e-8);
+    for (std::size_t i = 0; i < object->shell().size(); ++i) {
+        const Vec3& p = object->shell().points[i];
+        const Vec3& n = object->shell().normals[i];
+        if (std::abs(std::abs(p.z()) - 0.02) < 1e-8)
+            QVERIFY(std::abs(n.z() + (p.z() > 0 ? 1.0 : -1.0)) < 1e-6);
+        else
+            QVERIFY(std::abs(n.z()) < 1e-6 && n.dot(Vec3(p.x(), p.y(), 0.0)) < 0.0);
     }
 }
 
