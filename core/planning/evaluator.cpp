@@ -170,6 +170,17 @@ FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO
     return track;
 }
 
+std::optional<std::string> fingersCollide(const EvaluationSetup& setup, const std::vector<const FingerTrack*>& tracks, int t)
+{
+    const auto via = static_cast<std::size_t>(t);
+    for (std::size_t i = 0; i < tracks.size(); ++i)
+        for (std::size_t j = i + 1; j < tracks.size(); ++j)
+            if (auto hit = setup.collision.fingerVsFinger(setup.fingerIndices[i], tracks[i]->links[via],
+                                                          setup.fingerIndices[j], tracks[j]->links[via]))
+                return setup.fingers[i]->name + " and " + setup.fingers[j]->name + " collide (" + *hit + ")";
+    return std::nullopt;
+}
+
 void evaluateCandidate(const EvaluationSetup& setup, const Pose& X_HO_start, int palmVia,
                        const std::string& palmDetail, const std::vector<const FingerTrack*>& tracks,
                        CandidateResult& c, bool record)
@@ -210,20 +221,14 @@ void evaluateCandidate(const EvaluationSetup& setup, const Pose& X_HO_start, int
                 return;
             }
         }
+        const Pose X_HO = applyMotion(X_HO_start, setup.via[static_cast<std::size_t>(t)]);
+        if (auto hit = fingersCollide(setup, tracks, t)) {
+            reject(Rejection::FingerFinger, t, *hit);
+            return;
+        }
         if (t == 0 && c.qualityEpsilon <= 0.0) {
             reject(Rejection::NotForceClosure, t, "the grasp is not force closure");
             return;
-        }
-        const Pose X_HO = applyMotion(X_HO_start, setup.via[static_cast<std::size_t>(t)]);
-        for (std::size_t i = 0; i < n; ++i) {
-            for (std::size_t j = i + 1; j < n; ++j) {
-                if (auto hit = setup.collision.fingerVsFinger(setup.fingerIndices[i], tracks[i]->links[static_cast<std::size_t>(t)],
-                                                              setup.fingerIndices[j], tracks[j]->links[static_cast<std::size_t>(t)])) {
-                    reject(Rejection::FingerFinger, t,
-                           setup.fingers[i]->name + " and " + setup.fingers[j]->name + " collide (" + *hit + ")");
-                    return;
-                }
-            }
         }
 
         // Contact forces balancing the external wrench, and the joint torques they need.

@@ -10,6 +10,7 @@
 #include "core/planning/planner.h"
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,9 +69,13 @@ int palmCollisionVia(const EvaluationSetup& setup, const Pose& X_HO_start, std::
 FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO_start, const Vec3& p_O,
                         const Vec3& n_O);
 
-/// Completes a candidate from its finger tracks: palm, per-finger failures, force closure (Q_g
-/// given; at via point 0), finger–finger collision, forces and torques, in that order per via
-/// point; fills rejection, via, detail, penaltyWithoutFc and the parts except fc. With
+/// The first pair of fingers colliding at via point t, as a readable line, or nothing.
+std::optional<std::string> fingersCollide(const EvaluationSetup& setup, const std::vector<const FingerTrack*>& tracks,
+                                          int t);
+
+/// Completes a candidate from its finger tracks: palm, per-finger failures, finger–finger
+/// collision, force closure (Q_g given; at via point 0), forces and torques, in that order per
+/// via point; fills rejection, via, detail, penaltyWithoutFc and the parts except fc. With
 /// `record`, fills per-via details.
 void evaluateCandidate(const EvaluationSetup& setup, const Pose& X_HO_start, int palmVia,
                        const std::string& palmDetail, const std::vector<const FingerTrack*>& tracks,

@@ -446,19 +446,27 @@ private:
                 gc.n_O = shell.normals[static_cast<std::size_t>(k)];
                 ptrs[i] = &tracks[i][idx[i]];
             }
-            auto cached = m_qualityCache.find(key);
-            if (cached == m_qualityCache.end()) {
-                cached = m_qualityCache.emplace(key, quality(m_setup, c.contacts)).first;
-                ++out.qualityEvaluations;
-            }
-            c.qualityEpsilon = cached->second;
-            if (c.qualityEpsilon <= 0.0) {
-                // Force closure is checked first at the start, before anything pose-dependent.
-                c.rejection = Rejection::NotForceClosure;
+            // Finger–finger collision at the start is checked first (it precedes force closure,
+            // and saves computing Q_g for grasps the fingers cannot form).
+            if (auto hit = fingersCollide(m_setup, ptrs, 0)) {
+                c.qualityEpsilon = 0.0; // not needed, not computed
+                c.rejection = Rejection::FingerFinger;
                 c.rejectedAtVia = 0;
-                c.detail = "the grasp is not force closure";
+                c.detail = *hit;
             } else {
-                evaluateCandidate(m_setup, pose.X_HO, palmVia, palmDetail, ptrs, c, false);
+                auto cached = m_qualityCache.find(key);
+                if (cached == m_qualityCache.end()) {
+                    cached = m_qualityCache.emplace(key, quality(m_setup, c.contacts)).first;
+                    ++out.qualityEvaluations;
+                }
+                c.qualityEpsilon = cached->second;
+                if (c.qualityEpsilon <= 0.0) {
+                    c.rejection = Rejection::NotForceClosure;
+                    c.rejectedAtVia = 0;
+                    c.detail = "the grasp is not force closure";
+                } else {
+                    evaluateCandidate(m_setup, pose.X_HO, palmVia, palmDetail, ptrs, c, false);
+                }
             }
             ++out.evaluations;
             ++pose.evaluatedCandidates;
