@@ -154,8 +154,45 @@ IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eige
     constexpr double kNullDone = 1e-6;  // rad (or m): the null-space step below which we stop
     bool useNull = redundant;
 
+    // At a joint limit where the finger is singular (a stretched finger, q at 0) the error gradient
+    // can point out of the range although the target lies inside it: the solver then stalls on the
+    // limit. Moving such DOFs a little inward and going on escapes that trap.
+    constexpr int kMaxEscapes = 3;
+    constexpr double kAtLimit = 1e-9;        // rad or m: this close to a limit counts as on it
+    constexpr double kEscapeFraction = 0.03; // of the joint range
+    int escapes = 0, stalls = 0;
+    Eigen::VectorXd bestQ = q;
+    double bestErr = err;
+    auto escape = [&] {
+        if (escapes >= kMaxEscapes)
+            return false;
+        ++escapes;
+        bool moved = false;
+        for (int i = 0; i < n; ++i) {
+            const double step = kEscapeFraction * (hi[i] - lo[i]);
+            if (q[i] <= lo[i] + kAtLimit && step > 0) {
+                q[i] = lo[i] + step;
+                moved = true;
+            } else if (q[i] >= hi[i] - kAtLimit && step > 0) {
+                q[i] = hi[i] - step;
+                moved = true;
+            }
+        }
+        if (moved) {
+            s = fingertip(finger, q);
+            err = (target_H - s.center).norm();
+            mu = options.damping * options.damping;
+            stalls = 0;
+        }
+        return moved;
+    };
+
     int it = 0;
     for (; it < options.maxIterations; ++it) {
+        if (err < bestErr) {
+            bestErr = err;
+            bestQ = q;
+        }
         const Vec3 e = target_H - s.center;
         // Active set: DOFs at a limit that the step would push further out are held.
         std::vector<bool> freeDof(static_cast<std::size_t>(n), true);
@@ -187,7 +224,7 @@ IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eige
             for (int i = 0; i < n; ++i) {
                 if (!freeDof[static_cast<std::size_t>(i)])
                     continue;
-                if ((q[i] <= lo[i] && dq[i] < 0) || (q[i] >= hi[i] && dq[i] > 0)) {
+                if ((q[i] <= lo[i] + kAtLimit && dq[i] < 0) || (q[i] >= hi[i] - kAtLimit && dq[i] > 0)) {
                     freeDof[static_cast<std::size_t>(i)] = false;
                     changed = true;
                 }
@@ -198,13 +235,17 @@ IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eige
 
         if (err < options.tolerance && (!useNull || nullStep.norm() < kNullDone))
             break;
-        if (dq.norm() < 1e-15)
+        if (dq.norm() < 1e-15) {
+            if (err >= options.tolerance && escape())
+                continue;
             break; // stuck: at the limits, or at a stationary point of the error
+        }
 
         const Eigen::VectorXd qTrial = clampTo(q + dq, lo, hi);
         FingertipState trial = fingertip(finger, qTrial);
         const double errTrial = (target_H - trial.center).norm();
         if (errTrial < err || errTrial < options.tolerance) {
+            stalls = errTrial > 0.5 * err && errTrial >= options.tolerance ? stalls + 1 : 0;
             q = qTrial;
             s = std::move(trial);
             err = errTrial;
@@ -214,14 +255,21 @@ IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eige
             useNull = false; // the null-space motion cost too much accuracy: retry with the primary task alone
         } else {
             mu = mu * 8.0 + 1e-12;
-            if (mu > 1e6)
+            ++stalls;
+            if (mu > 1e6 && !escape())
                 break;
         }
+        if (stalls >= 4 && escape())
+            continue;
+    }
+    if (err < bestErr) {
+        bestErr = err;
+        bestQ = q;
     }
     result.iterations = it;
-    result.q = q;
-    result.error = err;
-    result.converged = err < options.tolerance;
+    result.q = bestQ;
+    result.error = bestErr;
+    result.converged = bestErr < options.tolerance;
     return result;
 }
 
