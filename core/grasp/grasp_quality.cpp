@@ -24,8 +24,8 @@ bool validModel(const FrictionModel& model)
         && model.torqueScale > 0.0;
 }
 
-// Writes the primitive wrenches into out (dim × count, column-major). Returns false on
-// non-finite input.
+// Writes the primitive wrenches into out (dim × count, column-major). Returns false if any
+// is not finite.
 bool fillWrenches(std::span<const Contact> contacts, const FrictionModel& model, int dim,
                   double* out)
 {
@@ -40,6 +40,7 @@ bool fillWrenches(std::span<const Contact> contacts, const FrictionModel& model,
         edges = edgeHeap;
     }
     const double invRho = 1.0 / model.torqueScale;
+    bool finite = true;
     double* w = out;
     for (const Contact& contact : contacts) {
         frictionConeEdges(contact.n, model, edges);
@@ -51,14 +52,12 @@ bool fillWrenches(std::span<const Contact> contacts, const FrictionModel& model,
             } else {
                 w[0] = f.x(); w[1] = f.y(); w[2] = tau.z();
             }
-            for (int k = 0; k < dim; ++k) {
-                if (!std::isfinite(w[k]))
-                    return false;
-            }
+            for (int k = 0; k < dim; ++k)
+                finite = finite && std::isfinite(w[k]);
             w += dim;
         }
     }
-    return true;
+    return finite;
 }
 
 // Full affine rank: the centred points span all dim directions.
