@@ -1,5 +1,7 @@
 #include "widgets/editors/task_commands.h"
 
+#include "core/model/hand_model.h"
+
 #include <QCoreApplication>
 
 #include <algorithm>
@@ -414,6 +416,23 @@ SetObjectCommand::SetObjectCommand(TaskDocument* document, const ObjectSpec& obj
     : TaskFieldCommand<ObjectSpec>(document, TaskPart::Object, [](Task& t) -> ObjectSpec& { return t.object; },
                                    object, tr("Change object"))
 {
+}
+
+Expected<HandChoice> handChoiceFor(const std::filesystem::path& profile, const std::vector<std::string>& wanted)
+{
+    auto hand = HandModel::load(profile);
+    if (!hand)
+        return std::unexpected(hand.error());
+    HandChoice choice{profile, {}, hand->planar()};
+    for (const std::string& name : wanted)
+        if (hand->fingerIndex(name) >= 0)
+            choice.fingers.push_back(name);
+    if (choice.fingers.empty()) {
+        const std::size_t count = std::min<std::size_t>(hand->fingers().size(), hand->planar() ? 2 : 3);
+        for (std::size_t f = 0; f < count; ++f)
+            choice.fingers.push_back(hand->fingers()[f].name);
+    }
+    return choice;
 }
 
 SetHandCommand::SetHandCommand(TaskDocument* document, const HandChoice& hand)

@@ -347,6 +347,10 @@ struct HandChoice {
     bool planar = false;
     bool operator==(const HandChoice&) const = default;
 };
+/// A hand choice for a profile: loads it to learn its fingers, keeps the wanted fingers it has
+/// (else takes its first two fingers in the plane, three in space) and its planarity.
+Expected<HandChoice> handChoiceFor(const std::filesystem::path& profile, const std::vector<std::string>& wanted);
+
 class SetHandCommand : public QUndoCommand {
 public:
     SetHandCommand(TaskDocument* document, const HandChoice& hand);

@@ -239,7 +239,11 @@ void TaskScene::rebuildObject()
         : m_X_HO;
     setPose(m_objectTransform, X);
     m_objectLayer->addChild(m_objectTransform);
-    SoSeparator* surface = makeMesh(m_object->surface(), kObjectColour);
+    // A planar task lives in the plane z = 0, inside the thin object: draw it see-through.
+    QColor colour = kObjectColour;
+    if (m_task.planar())
+        colour.setAlphaF(0.55f);
+    SoSeparator* surface = makeMesh(m_object->surface(), colour);
     setTag(surface, "object");
     m_objectLayer->addChild(surface);
 
@@ -265,9 +269,9 @@ void TaskScene::rebuildObject()
         auto* ghost = new SoSeparator;
         ghost->addChild(unpickable());
         ghost->addChild(makeTransform(Xw));
-        QColor colour = kObjectColour.lighter(130);
-        colour.setAlphaF(i + 1 == m_task.waypoints.size() ? 0.3f : 0.15f);
-        ghost->addChild(makeMesh(m_object->surface(), colour));
+        QColor ghostColour = kObjectColour.lighter(130);
+        ghostColour.setAlphaF(i + 1 == m_task.waypoints.size() ? 0.3f : 0.15f);
+        ghost->addChild(makeMesh(m_object->surface(), ghostColour));
         m_ghostLayer->addChild(ghost);
     }
 }

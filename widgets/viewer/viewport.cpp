@@ -451,6 +451,12 @@ void Viewport::paintGL()
     updateClipping();
     glEnable(GL_DEPTH_TEST);
     c.renderManager->render(FALSE, TRUE);
+    // Blending leaves alpha below 1 where translucent shapes were drawn; the widget is composited
+    // with its alpha, so make every pixel opaque again.
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
 bool Viewport::sendToScene(QMouseEvent* event, int kind)
