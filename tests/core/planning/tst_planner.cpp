@@ -30,13 +30,12 @@ Task reducedTask(const std::string& name)
         qFatal("%s", task.error().toString().c_str());
     Task t = *task;
     if (t.problem == 2) {
-        // A 3 × 2 × 2 block of the paper's box, two orientations about z.
-        t.region.max = t.region.min + 2.0 * t.region.step;
-        t.region.max.y() = t.region.min.y() + t.region.step.y();
-        t.region.max.z() = t.region.min.z() + t.region.step.z();
-        t.region.rpyMin = Vec3(0, 0, -10 * M_PI / 180);
+        // A 3 × 2 × 2 block of the paper's box around its best region, four orientations.
+        t.region.min = Vec3(0.044, 0.060, 0.173);
+        t.region.max = Vec3(0.054, 0.065, 0.178);
+        t.region.rpyMin = Vec3(0, -10 * M_PI / 180, -10 * M_PI / 180);
         t.region.rpyMax = Vec3(0, 0, 0);
-        t.region.rpyStep = Vec3(0, 0, 10 * M_PI / 180);
+        t.region.rpyStep = Vec3(0, 10 * M_PI / 180, 10 * M_PI / 180);
         t.mapResolution = std::max(t.mapResolution, 0.004);
     }
     if (t.problem == 3 && t.planar()) {
