@@ -16,6 +16,10 @@ namespace dexplan {
 
 namespace {
 
+// From a seed near the solution (the map's nearest sample, or the previous via point) IK
+// converges in a handful of steps; a target it has not reached in 40 is not reachable.
+const IkOptions kIkOptions{.tolerance = 1e-7, .maxIterations = 40};
+
 double angleBetween(const Vec3& a, const Vec3& b)
 {
     return std::atan2(a.cross(b).norm(), a.dot(b));
@@ -124,12 +128,16 @@ FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO
             }
             seed = nearest->q;
         }
-        IkResult ik = solveFingertipIk(finger, c_H, seed);
+        if (t > 0 && !map.reachable(c_H)) {
+            fail(Rejection::Unreachable, t, finger.name + ": contact leaves the workspace");
+            return track;
+        }
+        IkResult ik = solveFingertipIk(finger, c_H, seed, kIkOptions);
         ++track.ikSolves;
         if (!ik.converged && t > 0 && map.reachable(c_H)) {
             // The previous configuration may sit on the wrong side of a limit: retry from the map.
             if (const FeasibilitySample* nearest = map.nearest(c_H)) {
-                ik = solveFingertipIk(finger, c_H, nearest->q);
+                ik = solveFingertipIk(finger, c_H, nearest->q, kIkOptions);
                 ++track.ikSolves;
             }
         }
