@@ -4,7 +4,14 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string_view>
 #include <system_error>
 
 namespace dexplan {
@@ -34,6 +41,84 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
         collect(scene, node->mChildren[c], transform, out);
 }
 
+/// How many triangles a file holds at least, read without parsing it, so that a huge mesh is
+/// refused before the importer allocates it.
+struct TriangleCount {
+    std::uint64_t count = 0;
+    bool exact = false;
+};
+
+/// Lines that start (after blanks) with key followed by a blank, counted in chunks (a binary file
+/// may have no line breaks at all).
+std::uint64_t countKeyLines(std::ifstream& in, std::string_view key)
+{
+    std::uint64_t n = 0;
+    std::size_t matched = 0;   // characters of key matched on this line
+    bool skipping = false;     // this line does not start with key
+    char buffer[1 << 16];
+    while (in.read(buffer, sizeof buffer), in.gcount() > 0) {
+        const std::streamsize got = in.gcount();
+        for (std::streamsize i = 0; i < got; ++i) {
+            const char c = buffer[i];
+            if (c == '\n') {
+                matched = 0;
+                skipping = false;
+                continue;
+            }
+            if (skipping)
+                continue;
+            const bool blank = c == ' ' || c == '\t' || c == '\r';
+            if (matched == 0 && blank)
+                continue;
+            if (matched < key.size()) {
+                if (c == key[matched])
+                    ++matched;
+                else
+                    skipping = true;
+            } else {
+                n += blank ? 1 : 0;
+                skipping = true;
+            }
+        }
+    }
+    return n;
+}
+
+TriangleCount trianglesAtLeast(const std::filesystem::path& file, std::uintmax_t bytes)
+{
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::ifstream in(file, std::ios::binary);
+    if (ext == ".stl") {
+        // Binary STL: an 80-byte header (which may start with "solid"), the facet count, 50 bytes a facet.
+        char head[84] = {};
+        in.read(head, sizeof head);
+        if (in.gcount() == sizeof head) {
+            std::uint32_t facets = 0;
+            std::memcpy(&facets, head + 80, sizeof facets);
+            if (84 + 50 * static_cast<std::uint64_t>(facets) == bytes)
+                return {facets, true};
+        }
+        in.clear();
+        in.seekg(0);
+        return {countKeyLines(in, "facet"), true};
+    }
+    if (ext == ".obj")
+        return {countKeyLines(in, "f"), false};
+    if (ext == ".ply") {
+        // The header declares the faces; each is one triangle or more.
+        std::string line;
+        for (int lines = 0; lines < 1000 && std::getline(in, line) && line.rfind("end_header", 0) != 0; ++lines) {
+            std::istringstream words(line);
+            std::string element, name;
+            std::uint64_t n = 0;
+            if (words >> element >> name >> n && element == "element" && name == "face")
+                return {n, false};
+        }
+    }
+    return {};
+}
+
 } // namespace
 
 Expected<TriangleMesh> loadMesh(const std::filesystem::path& file, const MeshLoadOptions& options)
@@ -50,6 +135,10 @@ Expected<TriangleMesh> loadMesh(const std::filesystem::path& file, const MeshLoa
     if (bytes > options.maxFileBytes)
         return fail(name, "", "mesh file is " + std::to_string(bytes >> 20) + " MiB, more than the limit of "
                                   + std::to_string(options.maxFileBytes >> 20) + " MiB; decimate it first");
+    if (const TriangleCount least = trianglesAtLeast(file, bytes); least.count > options.maxTriangles)
+        return fail(name, "", "mesh has " + std::string(least.exact ? "" : "at least ") + std::to_string(least.count)
+                                  + " triangles, more than the limit of " + std::to_string(options.maxTriangles)
+                                  + "; decimate it first");
 
     Assimp::Importer importer;
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
