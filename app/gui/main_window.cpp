@@ -116,6 +116,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     m_viewport->setSceneGraph(m_scene->root());
     setCentralWidget(m_viewport);
 
+    // Connected before the docks are made, so the scene has the new models before any panel
+    // reacts to them.
+    connect(m_document, &ui::TaskDocument::documentReset, this, &MainWindow::onDocumentReset);
+    connect(m_document, &ui::TaskDocument::modelsChanged, this, &MainWindow::onModelsChanged);
+    connect(m_document, &ui::TaskDocument::changed, this,
+            [this](ui::TaskParts parts) { onTaskChanged(unsigned(parts.toInt())); });
+
     createActions();
     createDocks();
     createMenus();
@@ -129,10 +136,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     m_progress->setVisible(false);
     statusBar()->addPermanentWidget(m_progress);
 
-    connect(m_document, &ui::TaskDocument::documentReset, this, &MainWindow::onDocumentReset);
-    connect(m_document, &ui::TaskDocument::modelsChanged, this, &MainWindow::onModelsChanged);
-    connect(m_document, &ui::TaskDocument::changed, this,
-            [this](ui::TaskParts parts) { onTaskChanged(unsigned(parts.toInt())); });
     connect(m_document, &ui::TaskDocument::filePathChanged, this, &MainWindow::updateTitle);
     connect(m_document->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
 
@@ -856,7 +859,7 @@ void MainWindow::onModelsChanged()
     ui::HandSceneOptions options;
     options.skeleton = m_document->hand() && m_document->hand()->planar();
     options.usedFingers = m_document->usedFingerIndices();
-    m_scene->setModels(m_document->hand(), m_document->object(), options);
+    m_scene->setModels(m_document->sharedHand(), m_document->sharedObject(), options);
     m_scene->setWorkspace({});
     ++m_workspaceGeneration;
     if (m_workspaceAction->isChecked())
@@ -871,7 +874,7 @@ void MainWindow::onTaskChanged(unsigned parts)
         ui::HandSceneOptions options;
         options.skeleton = m_document->hand() && m_document->hand()->planar();
         options.usedFingers = m_document->usedFingerIndices();
-        m_scene->setModels(m_document->hand(), m_document->object(), options);
+        m_scene->setModels(m_document->sharedHand(), m_document->sharedObject(), options);
         ++m_workspaceGeneration;
         if (m_workspaceAction->isChecked())
             requestWorkspace();

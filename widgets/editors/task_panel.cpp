@@ -292,7 +292,8 @@ QWidget* TaskPanel::buildStartPosesGroup()
         if (current >= 0)
             m_document->undoStack()->push(new RemoveStartPoseCommand(m_document, current));
     });
-    connect(m_startPoses, &QTableWidget::cellChanged, this, &TaskPanel::commitStartPose);
+    // Queued: the refresh after the edit replaces the table's items, the edited one included.
+    connect(m_startPoses, &QTableWidget::cellChanged, this, &TaskPanel::commitStartPose, Qt::QueuedConnection);
     connect(m_startPoses, &QTableWidget::currentCellChanged, this,
             [this](int row) { emit currentStartPoseChanged(row); });
     return m_startPosesGroup;
@@ -389,14 +390,19 @@ QWidget* TaskPanel::buildGraspGroup()
     });
     connect(m_grasps, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
         const int row = m_grasps->row(item);
-        if (row < 0 || row >= int(m_document->task().grasps.size()))
-            return;
-        CandidateGrasp grasp = m_document->task().grasps[std::size_t(row)];
         const std::string name = item->text().trimmed().toStdString();
-        if (name.empty() || name == grasp.name)
-            return;
-        grasp.name = name;
-        m_document->undoStack()->push(new SetGraspCommand(m_document, row, grasp));
+        // The refresh that follows the edit rebuilds the list: not while the item is being edited.
+        QMetaObject::invokeMethod(this, [this, row, name] {
+            if (row < 0 || row >= int(m_document->task().grasps.size()))
+                return;
+            CandidateGrasp grasp = m_document->task().grasps[std::size_t(row)];
+            if (name.empty() || name == grasp.name) {
+                refreshGrasps();
+                return;
+            }
+            grasp.name = name;
+            m_document->undoStack()->push(new SetGraspCommand(m_document, row, grasp));
+        }, Qt::QueuedConnection);
     });
     connect(m_enumerate, &QCheckBox::toggled, this, &TaskPanel::commitGraspEnumeration);
     connect(m_stride, &QSpinBox::valueChanged, this, &TaskPanel::commitGraspEnumeration);
@@ -501,15 +507,31 @@ void TaskPanel::refreshFingers()
     } else {
         m_handInfo->setText(m_document->modelErrors());
     }
-    for (QCheckBox* box : m_fingerBoxes)
-        delete box;
-    m_fingerBoxes.clear();
+    // Rebuild the boxes only for another hand: a box's own toggle leads here and must survive it.
+    std::vector<std::string> names;
+    if (hand)
+        for (const Finger& f : hand->fingers())
+            names.push_back(f.name);
+    bool same = names.size() == m_fingerBoxes.size();
+    for (std::size_t f = 0; same && f < names.size(); ++f)
+        same = m_fingerBoxes[f]->text() == QString::fromStdString(names[f]);
+    if (!same) {
+        for (QCheckBox* box : m_fingerBoxes)
+            box->deleteLater();
+        m_fingerBoxes.clear();
+    }
     if (!hand)
         return;
     const auto fingers = hand->fingers();
     for (std::size_t f = 0; f < fingers.size(); ++f) {
+        const bool used = std::find(task.fingers.begin(), task.fingers.end(), fingers[f].name) != task.fingers.end();
+        if (same) {
+            const QSignalBlocker block(m_fingerBoxes[f]);
+            m_fingerBoxes[f]->setChecked(used);
+            continue;
+        }
         auto* box = new QCheckBox(QString::fromStdString(fingers[f].name));
-        box->setChecked(std::find(task.fingers.begin(), task.fingers.end(), fingers[f].name) != task.fingers.end());
+        box->setChecked(used);
         box->setToolTip(tr("%n joint(s), fingertip radius %1 mm", nullptr, fingers[f].dofCount())
                             .arg(fingers[f].tipRadius * 1000.0, 0, 'g', 3));
         m_fingerGrid->addWidget(box, int(f) / 3, int(f) % 3);

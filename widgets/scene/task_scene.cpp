@@ -107,18 +107,19 @@ double TaskScene::markerRadius() const
     return std::max(s, 1e-4);
 }
 
-void TaskScene::setModels(const HandModel* hand, const ObjectModel* object, const HandSceneOptions& handOptions)
+void TaskScene::setModels(std::shared_ptr<const HandModel> hand, std::shared_ptr<const ObjectModel> object,
+                          const HandSceneOptions& handOptions)
 {
     m_candidate.reset();
     m_handLayer->removeAllChildren();
     m_hand.reset();
-    m_handModel = hand;
+    m_handModel = std::move(hand);
     m_handOptions = handOptions;
-    if (hand) {
-        m_hand = std::make_unique<HandScene>(*hand, handOptions);
+    if (m_handModel) {
+        m_hand = std::make_unique<HandScene>(*m_handModel, handOptions);
         m_handLayer->addChild(m_hand->root());
     }
-    m_object = object;
+    m_object = std::move(object);
     updateForceScale(true);
     rebuildObject();
     rebuildPath();

@@ -50,8 +50,9 @@ public:
 
     SoSeparator* root() const { return m_root; }
 
-    /// The hand and object drawn (either may be null); both must outlive the scene or be replaced.
-    void setModels(const HandModel* hand, const ObjectModel* object, const HandSceneOptions& handOptions = {});
+    /// The hand and object drawn (either may be null); the scene keeps them alive while shown.
+    void setModels(std::shared_ptr<const HandModel> hand, std::shared_ptr<const ObjectModel> object,
+                   const HandSceneOptions& handOptions = {});
 
     /// The task whose motion, load, region and grasps are drawn (copied).
     void setTask(const Task& task);
@@ -151,9 +152,9 @@ private:
     SoSwitch* m_workspaceSwitch = nullptr;
     SoSeparator* m_workspaceLayer = nullptr;
 
-    const HandModel* m_handModel = nullptr;
-    const ObjectModel* m_object = nullptr;
-    std::unique_ptr<HandScene> m_hand;
+    std::shared_ptr<const HandModel> m_handModel;
+    std::shared_ptr<const ObjectModel> m_object;
+    std::unique_ptr<HandScene> m_hand; // refers to *m_handModel: declared after it
     HandSceneOptions m_handOptions;
     Task m_task;
     Pose m_X_HO = Pose::Identity();
