@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <fmt/format.h>
@@ -177,10 +178,86 @@ public:
 
 namespace {
 
-/// Samples one finger's joint space on a grid fine enough that the fingertip centre moves less
-/// than a voxel between neighbours, marks the voxels and grows them by the sampling error.
-bool buildFinger(const Finger& finger, bool planar, const MapSettings& settings, const StopCondition& stop,
-                 std::atomic<long long>& done, FingerMap& out)
+/// Upper bound on |∂c/∂q_j| over all configurations: for each joint DOF j drives, the distance
+/// from that joint to the fingertip centre is at most the sum of the link offsets after it (plus
+/// the travel of prismatic joints after it), times |multiplier|.
+std::vector<double> leverBounds(const Finger& finger)
+{
+    const std::size_t nj = finger.chain.size();
+    std::vector<double> beyond(nj + 1, 0.0); // reach from just after joint k's motion to the tip centre
+    beyond[nj] = finger.tipCenter_L.norm();
+    for (std::size_t k = nj; k-- > 0;) {
+        double travel = 0.0;
+        const ChainJoint& j = finger.chain[k];
+        if (j.type == JointType::Prismatic && j.dof >= 0) {
+            const FingerDof& d = finger.dofs[static_cast<std::size_t>(j.dof)];
+            travel = std::max(std::abs(j.multiplier * d.lower + j.offset), std::abs(j.multiplier * d.upper + j.offset));
+        }
+        const double next = k + 1 < nj ? finger.chain[k + 1].X_PJ.translation().norm() : 0.0;
+        beyond[k] = travel + next + beyond[k + 1];
+    }
+    std::vector<double> bound(static_cast<std::size_t>(finger.dofCount()), 0.0);
+    for (std::size_t k = 0; k < nj; ++k) {
+        const ChainJoint& j = finger.chain[k];
+        if (j.dof < 0)
+            continue;
+        const double perUnit = j.type == JointType::Prismatic ? 1.0 : beyond[k];
+        bound[static_cast<std::size_t>(j.dof)] += std::abs(j.multiplier) * perUnit;
+    }
+    return bound;
+}
+
+/// How one finger's joint space is sampled.
+struct SamplingPlan {
+    std::vector<int> counts; ///< grid points per DOF
+    int grow = 1;            ///< voxels by which touched voxels are grown
+    std::size_t total = 0;   ///< samples
+};
+
+/// A grid fine enough that neighbouring samples' fingertip centres are less than about a voxel
+/// apart (coarser if maxSamples demands), and the growth that covers the gaps in between.
+SamplingPlan planSampling(const Finger& finger, const MapSettings& settings)
+{
+    SamplingPlan plan;
+    const int m = finger.dofCount();
+    const Eigen::VectorXd lo = finger.lower(), hi = finger.upper();
+    const std::vector<double> bound = leverBounds(finger);
+    double lever = 0.0;
+    for (double b : bound)
+        lever += b;
+    lever = std::max(lever, 1e-9);
+    double step = settings.voxelSize / lever;
+    auto countOf = [&](int j, double h) {
+        if (settings.samplesPerDof > 0)
+            return settings.samplesPerDof;
+        return static_cast<int>(std::max(2.0, std::ceil((hi[j] - lo[j]) / h) + 1));
+    };
+    auto total = [&](double h) {
+        double t = 1;
+        for (int j = 0; j < m; ++j)
+            t *= countOf(j, h);
+        return t;
+    };
+    while (settings.samplesPerDof <= 0 && total(step) > settings.maxSamples)
+        step *= 1.1;
+    plan.counts.resize(static_cast<std::size_t>(m));
+    plan.total = 1;
+    // A point of the reachable set is within Σ_j bound_j · (step_j / 2) of a sample's centre.
+    double gap = 0.0;
+    for (int j = 0; j < m; ++j) {
+        const int c = countOf(j, step);
+        plan.counts[static_cast<std::size_t>(j)] = c;
+        plan.total *= static_cast<std::size_t>(c);
+        gap += bound[static_cast<std::size_t>(j)] * 0.5 * (hi[j] - lo[j]) / std::max(1, c - 1);
+    }
+    plan.grow = std::max(1, static_cast<int>(std::ceil(gap / settings.voxelSize)));
+    return plan;
+}
+
+/// Samples one finger's joint space on the planned grid, marks the voxels and grows them by the
+/// sampling gap so that no reachable point is reported unreachable.
+bool buildFinger(const Finger& finger, bool planar, const MapSettings& settings, const SamplingPlan& plan,
+                 const StopCondition& stop, std::atomic<long long>& done, FingerMap& out)
 {
     FingerMap::Impl& d = MapAccess::impl(out);
     d.finger = finger.name;
@@ -188,50 +265,13 @@ bool buildFinger(const Finger& finger, bool planar, const MapSettings& settings,
     d.voxel = settings.voxelSize;
     const int m = finger.dofCount();
     const Eigen::VectorXd lo = finger.lower(), hi = finger.upper();
-
-    // Lever arms: distance from each DOF's joint to the fingertip, largest over a few configurations.
-    double lever = 0.0;
-    {
-        std::mt19937 rng(1);
-        for (int trial = 0; trial < 16; ++trial) {
-            Eigen::VectorXd q = finger.middle();
-            if (trial > 0)
-                for (int j = 0; j < m; ++j)
-                    q[j] = lo[j] + (hi[j] - lo[j]) * std::uniform_real_distribution<double>(0, 1)(rng);
-            const FingertipState tip = fingertip(finger, q);
-            double sum = 0.0;
-            for (int j = 0; j < m; ++j)
-                sum += tip.Jc.col(j).norm(); // |∂c/∂q_j| bounds the motion per radian
-            lever = std::max(lever, sum);
-        }
-    }
-    lever = std::max(lever, 1e-9);
-    std::vector<int> counts(static_cast<std::size_t>(m), 1);
-    double step = settings.voxelSize / lever;
-    auto total = [&] {
-        double t = 1;
-        for (int j = 0; j < m; ++j)
-            t *= settings.samplesPerDof > 0 ? settings.samplesPerDof : std::max(2.0, std::ceil((hi[j] - lo[j]) / step) + 1);
-        return t;
-    };
-    while (total() > settings.maxSamples)
-        step *= 1.1;
-    for (int j = 0; j < m; ++j)
-        counts[static_cast<std::size_t>(j)] = settings.samplesPerDof > 0
-            ? settings.samplesPerDof
-            : static_cast<int>(std::max(2.0, std::ceil((hi[j] - lo[j]) / step) + 1));
-    // The largest joint step actually used bounds how far apart neighbouring centres can be.
-    double maxStep = 0.0;
-    for (int j = 0; j < m; ++j)
-        maxStep = std::max(maxStep, (hi[j] - lo[j]) / std::max(1, counts[static_cast<std::size_t>(j)] - 1));
-    const int grow = std::max(1, static_cast<int>(std::ceil(0.5 * maxStep * lever / settings.voxelSize)));
+    const std::vector<int>& counts = plan.counts;
+    const int grow = plan.grow;
 
     std::size_t n = 1;
     for (int c : counts)
         n *= static_cast<std::size_t>(c);
     std::vector<Vec3> centers(n);
-    std::vector<int> index(static_cast<std::size_t>(m), 0);
-    Eigen::VectorXd q(m);
     auto qOf = [&](std::size_t flatIndex) {
         Eigen::VectorXd x(m);
         for (int j = m - 1; j >= 0; --j) {
@@ -244,14 +284,15 @@ bool buildFinger(const Finger& finger, bool planar, const MapSettings& settings,
     };
     Eigen::AlignedBox3d box;
     for (std::size_t s = 0; s < n; ++s) {
-        if ((s & 4095) == 0) {
+        if ((s & 4095) == 4095) {
+            done += 4096;
             if (stop.stopRequested())
                 return false;
-            done += 4096;
         }
-        centers[s] = fingertip(finger, qOf(s)).center;
+        centers[s] = fingertipCenter(finger, qOf(s));
         box.extend(centers[s]);
     }
+    done += static_cast<long long>(n % 4096);
     if (n == 0 || box.isEmpty())
         return true;
     d.origin = box.min() - Vec3::Constant((grow + 1) * d.voxel);
@@ -501,37 +542,50 @@ Expected<HandMaps> buildHandMaps(const HandModel& hand, std::span<const int> fin
     for (int f : fingers)
         if (f < 0 || static_cast<std::size_t>(f) >= hand.fingers().size())
             return fail("", "fingers", fmt::format("no finger {}", f));
+    std::vector<SamplingPlan> plans;
+    long long total = 0;
+    for (int f : fingers) {
+        plans.push_back(planSampling(hand.fingers()[static_cast<std::size_t>(f)], settings));
+        total += static_cast<long long>(plans.back().total);
+    }
+    total = std::max(1LL, total);
     std::atomic<std::size_t> next{0};
     std::atomic<long long> done{0};
     std::atomic<bool> stopped{false};
-    const long long estimate = static_cast<long long>(fingers.size()) * settings.maxSamples;
-    std::mutex progressMutex;
+    std::atomic<int> running{0};
     auto work = [&] {
         for (;;) {
             const std::size_t i = next.fetch_add(1);
-            if (i >= fingers.size())
-                return;
-            if (!buildFinger(hand.fingers()[static_cast<std::size_t>(fingers[i])], hand.planar(), settings, stop, done, list[i]))
+            if (i >= fingers.size() || stopped)
+                break;
+            if (!buildFinger(hand.fingers()[static_cast<std::size_t>(fingers[i])], hand.planar(), settings, plans[i], stop,
+                             done, list[i]))
                 stopped = true;
         }
+        --running;
     };
     int n = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
     n = std::clamp(n, 1, std::max(1, static_cast<int>(fingers.size())));
+    running = n;
     {
         std::vector<std::jthread> pool;
-        for (int t = 1; t < n; ++t)
+        for (int t = 0; t < n; ++t)
             pool.emplace_back(work);
-        // The calling thread works too, and reports progress between fingers.
-        work();
-        if (progress) {
-            std::lock_guard lock(progressMutex);
-            progress(Progress{"maps", std::min(1.0, double(done) / double(std::max(1LL, estimate))), done, estimate});
+        // This thread reports progress while the workers sample.
+        double last = -1.0;
+        while (running > 0) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            const double fraction = std::min(0.99, static_cast<double>(done) / static_cast<double>(total));
+            if (progress && fraction > last) {
+                progress(Progress{"maps", fraction, std::min(done.load(), total), total});
+                last = fraction;
+            }
         }
     }
     if (stopped || stop.stopRequested())
         return fail("", "", "map building was cancelled");
     if (progress)
-        progress(Progress{"maps", 1.0, estimate, estimate});
+        progress(Progress{"maps", 1.0, total, total});
     MapAccess::set(maps, settings, mapCacheKey(hand, fingers, settings), false);
     return maps;
 }

@@ -284,7 +284,7 @@ void TestWorkspaceMap::badCacheFilesAreRebuilt()
     const fs::path dir = freshDir("bad");
     const HandModel& h = hand("planar2d");
     const std::vector<int> fingers{0};
-    const MapSettings settings{0.02, 0, 2'000'000};
+    const MapSettings settings{0.02, 0, 200'000};
     auto built = loadOrBuildHandMaps(h, fingers, settings, dir, 1, StopCondition(), {});
     QVERIFY(built.has_value());
     const fs::path file = fs::directory_iterator(dir)->path();
@@ -300,7 +300,7 @@ void TestWorkspaceMap::badCacheFilesAreRebuilt()
     } else {
         // A valid file for other settings, under this entry's name.
         const fs::path other = freshDir("bad_other");
-        QVERIFY(loadOrBuildHandMaps(h, fingers, MapSettings{0.03, 0, 2'000'000}, other, 1, StopCondition(), {}).has_value());
+        QVERIFY(loadOrBuildHandMaps(h, fingers, MapSettings{0.03, 0, 200'000}, other, 1, StopCondition(), {}).has_value());
         bytes = readAll(fs::directory_iterator(other)->path());
         fs::remove_all(other);
     }
@@ -330,7 +330,7 @@ void TestWorkspaceMap::unwritableCacheWarns()
     std::ofstream(blocker) << "not a folder";
     std::vector<std::string> warnings;
     const std::vector<int> fingers{0};
-    auto m = loadOrBuildHandMaps(hand("planar2d"), fingers, MapSettings{0.02, 0, 2'000'000}, blocker / "cache", 1,
+    auto m = loadOrBuildHandMaps(hand("planar2d"), fingers, MapSettings{0.02, 0, 200'000}, blocker / "cache", 1,
                                  StopCondition(), {}, &warnings);
     QVERIFY(m.has_value());
     QCOMPARE(warnings.size(), std::size_t(1));
