@@ -21,14 +21,14 @@
       <geometry><box size="0.13 0.024 0.114"/></geometry>
     </collision>
     <visual>
-      <origin xyz="0.078 0.004 0.059" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.008 0.03"/></geometry>
+      <origin xyz="0.0955 -0.012 0.1" rpy="0 0 0"/>
+      <geometry><box size="0.021 0.024 0.024"/></geometry>
       <material name="palm"/>
     </visual>
     <collision>
-      <!-- the thumb's mount, in front of the palm -->
-      <origin xyz="0.078 0.004 0.059" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.008 0.03"/></geometry>
+      <!-- the thumb's mount on the side of the palm, behind the thumb's base joint -->
+      <origin xyz="0.0955 -0.012 0.1" rpy="0 0 0"/>
+      <geometry><box size="0.021 0.024 0.024"/></geometry>
     </collision>
     <visual>
       <origin xyz="0 -0.012 -0.02" rpy="0 0 0"/>
@@ -41,7 +41,7 @@
   <joint name="thumb_abduction" type="revolute">
     <parent link="palm"/>
     <child link="thumb_base"/>
-    <origin xyz="0.08 0.015 0.059" rpy="1.836448 0.168528 -2.834188"/>
+    <origin xyz="0.106 0 0.1" rpy="1.596 0.014 -2.369"/>
     <axis xyz="0 1 0"/>
     <limit lower="-0.349066" upper="0.349066" effort="2.4" velocity="1"/>
   </joint>

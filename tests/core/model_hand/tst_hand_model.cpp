@@ -164,26 +164,28 @@ void TestHandModel::dlrHandStructure()
         const Vec3 base = linkPoses(f, Eigen::Vector3d::Zero())[1].translation();
         QVERIFY(std::abs((fingertip(f, Eigen::Vector3d::Zero()).center - base).norm() - 0.105) < 1e-12);
     }
-    // Four fingers in a row, bases at z ≈ 0.11–0.12; the thumb sits lower, in front of the palm.
+    // Four fingers in a row, bases at z ≈ 0.11–0.12; the thumb sits lower, on the palm's side beyond the index.
     for (std::size_t i = 1; i < 5; ++i) {
         const Vec3 base = linkPoses(h.fingers()[i], Eigen::Vector3d::Zero())[0].translation();
         QVERIFY(base.z() > 0.105 && base.z() < 0.125);
         QVERIFY(std::abs(base.y()) < 1e-12);
     }
-    QVERIFY(linkPoses(h.fingers()[0], Eigen::Vector3d::Zero())[0].translation().z() < 0.08);
+    const Vec3 thumbBase = linkPoses(h.fingers()[0], Eigen::Vector3d::Zero())[0].translation();
+    QVERIFY(thumbBase.z() < 0.105 && thumbBase.x() > 0.09);
 }
 
 void TestHandModel::dlrHandTouchesTheProblem2Sphere()
 {
     // A sphere of radius 0.02 in the middle of the paper's Problem 2 start box can be touched by thumb,
-    // index and middle fingertips (r = 0.011) within the joint limits, at contacts that surround it.
+    // index and middle fingertips (r = 0.011) within the joint limits: a tripod in the sphere's x–z
+    // plane, 120° apart, the thumb from below.
     const HandModel h = loadOrDie(kSamples + "dlr_hit2/dlr_hit2.profile.json");
     const Vec3 S(0.05, 0.05, 0.18);
     const double reach = 0.02 + 0.011;
     const struct {
         const char* finger;
         Vec3 d; // from the sphere centre to the contact
-    } contacts[] = {{"thumb", Vec3(-0.136, 0.074, -0.988)}, {"index", Vec3(0.96, 0.07, 0.27)}, {"middle", Vec3(-0.69, -0.28, 0.67)}};
+    } contacts[] = {{"thumb", Vec3(0, 0, -1)}, {"index", Vec3(0.8660254, 0, 0.5)}, {"middle", Vec3(-0.8660254, 0, 0.5)}};
     Vec3 sum = Vec3::Zero();
     for (const auto& c : contacts) {
         const Finger& f = h.fingers()[static_cast<std::size_t>(h.fingerIndex(c.finger))];
@@ -196,7 +198,7 @@ void TestHandModel::dlrHandTouchesTheProblem2Sphere()
         QVERIFY2(beta < f.contactAngle, c.finger);
         sum += d;
     }
-    QVERIFY(sum.norm() / 3 < 0.1); // the contacts are spread around the sphere
+    QVERIFY(sum.norm() < 1e-6); // the contacts surround the sphere
 }
 
 void TestHandModel::packageUrisScaleContinuousAndPrismatic()
