@@ -27,10 +27,15 @@ struct CellHash {
     }
 };
 
+std::int64_t cellIndex(double v, double cell)
+{
+    // Clamped so that a far-away vertex cannot overflow the conversion.
+    return static_cast<std::int64_t>(std::clamp(std::floor(v / cell), -4e18, 4e18));
+}
+
 CellKey cellOf(const Vec3& p, double cell)
 {
-    return {static_cast<std::int64_t>(std::floor(p.x() / cell)), static_cast<std::int64_t>(std::floor(p.y() / cell)),
-            static_cast<std::int64_t>(std::floor(p.z() / cell))};
+    return {cellIndex(p.x(), cell), cellIndex(p.y(), cell), cellIndex(p.z(), cell)};
 }
 
 // The two uses of an edge by triangles, and how many uses there are in all.
@@ -119,7 +124,8 @@ double triangleArea(const TriangleMesh& m, const Eigen::Vector3i& t)
 
 TriangleMesh weldVertices(const TriangleMesh& mesh, double tolerance, MeshRepairReport* report)
 {
-    const double cell = std::max(tolerance, 1e-300);
+    // With no tolerance only equal positions weld; any cell size finds them.
+    const double cell = tolerance > 0.0 ? tolerance : 1.0;
     std::unordered_map<CellKey, std::vector<int>, CellHash> grid;
     std::vector<int> remap(mesh.vertices.size(), -1);
     TriangleMesh out;

@@ -235,6 +235,14 @@ Expected<ObjectModel> ObjectModel::fromMesh(const TriangleMesh& mesh_M, const Ob
         return std::unexpected(ok.error());
     if (mesh_M.empty())
         return fail(file, "", "mesh has no triangles");
+    for (const Vec3& v : mesh_M.vertices)
+        if (!v.allFinite())
+            return fail(file, "", "mesh has a vertex that is not a finite number");
+    const int vertices = static_cast<int>(mesh_M.vertices.size());
+    for (std::size_t t = 0; t < mesh_M.triangles.size(); ++t)
+        if ((mesh_M.triangles[t].array() < 0).any() || (mesh_M.triangles[t].array() >= vertices).any())
+            return fail(file, "", "triangle " + std::to_string(t) + " refers to a vertex the mesh does not have (it has "
+                                      + std::to_string(vertices) + ")");
 
     auto data = std::make_shared<Data>();
     Data& d = *data;

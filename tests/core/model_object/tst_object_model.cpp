@@ -69,6 +69,7 @@ private slots:
     void specErrors_data();
     void specErrors();
     void kindNamesRoundTrip();
+    void badMeshesInMemory();
 };
 
 void TestObjectModel::primitives_data()
@@ -368,6 +369,32 @@ void TestObjectModel::kindNamesRoundTrip()
     for (ObjectKind k : {ObjectKind::Mesh, ObjectKind::Box, ObjectKind::Rectangle, ObjectKind::Sphere, ObjectKind::Cylinder})
         QCOMPARE(objectKindFromName(objectKindName(k)), std::optional<ObjectKind>(k));
     QVERIFY(!objectKindFromName("torus"));
+}
+
+void TestObjectModel::badMeshesInMemory()
+{
+    ObjectSpec spec;
+    spec.kind = ObjectKind::Mesh;
+    spec.mesh = "in-memory";
+    spec.mass = 1.0;
+    TriangleMesh mesh = boxSurface(Vec3(0.1, 0.1, 0.1));
+    mesh.triangles[3][1] = 8;
+    auto object = ObjectModel::fromMesh(mesh, spec);
+    QVERIFY(!object);
+    QCOMPARE(object.error().toString(), std::string("in-memory: triangle 3 refers to a vertex the mesh does not have (it has 8)"));
+    mesh = boxSurface(Vec3(0.1, 0.1, 0.1));
+    mesh.vertices[2].x() = std::nan("");
+    object = ObjectModel::fromMesh(mesh, spec);
+    QVERIFY(!object);
+    QCOMPARE(object.error().toString(), std::string("in-memory: mesh has a vertex that is not a finite number"));
+    object = ObjectModel::fromMesh(TriangleMesh{}, spec);
+    QVERIFY(!object);
+    QCOMPARE(object.error().toString(), std::string("in-memory: mesh has no triangles"));
+    // All vertices at one point: every triangle is degenerate.
+    mesh = boxSurface(Vec3::Zero());
+    object = ObjectModel::fromMesh(mesh, spec);
+    QVERIFY(!object);
+    QCOMPARE(object.error().toString(), std::string("in-memory: mesh has no triangles of non-zero area"));
 }
 
 QTEST_APPLESS_MAIN(TestObjectModel)
