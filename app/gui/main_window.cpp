@@ -792,9 +792,17 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event)
 
 void MainWindow::dropEvent(QDropEvent* event)
 {
+    QStringList files;
     for (const QUrl& url : event->mimeData()->urls())
-        openDropped(url.toLocalFile());
+        files << url.toLocalFile();
     event->acceptProposedAction();
+    openDroppedFiles(files);
+}
+
+void MainWindow::openDroppedFiles(const QStringList& files)
+{
+    for (const QString& file : files)
+        openDropped(file);
 }
 
 void MainWindow::openDropped(const QString& file)

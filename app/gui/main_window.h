@@ -49,6 +49,10 @@ public:
     /// Saves to a file; false and a message box on failure unless quiet.
     bool saveTo(const QString& file, bool quiet = false);
 
+    /// Does what dropping files on the window does: opens a task, or makes a hand profile (or the
+    /// profile beside a URDF) the hand, or a mesh the object.
+    void openDroppedFiles(const QStringList& files);
+
     /// Starts planning the current task; false if it cannot start.
     bool startPlanning();
 

@@ -10,5 +10,7 @@ dexplan_add_test(tst_task_commands SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/editors/t
                  LIBS dexplan_widgets LABELS widgets)
 dexplan_add_test(tst_editors SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/editors/tst_editors.cpp
                  LIBS dexplan_widgets LABELS widgets)
+dexplan_add_test(tst_main_window SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/tst_main_window.cpp
+                 LIBS dexplan_gui LABELS widgets XVFB)
 
 include(${CMAKE_CURRENT_LIST_DIR}/results.cmake OPTIONAL)

@@ -217,7 +217,7 @@ QWidget* TaskPanel::buildContactGroup()
     m_mu->setToolTip(tr("Friction coefficient μ; the friction cone's half-angle is atan μ"));
     form->addRow(tr("Friction μ:"), m_mu);
     m_coneEdges = new QSpinBox;
-    m_coneEdges->setRange(3, 64);
+    m_coneEdges->setRange(2, 64);
     m_coneEdges->setKeyboardTracking(false);
     m_coneEdges->setToolTip(tr("Edges s of the linearised friction cone (spatial tasks)"));
     m_coneEdgesLabel = new QLabel(tr("Cone edges:"));
@@ -751,7 +751,8 @@ void TaskPanel::commitObject()
 void TaskPanel::commitContact()
 {
     const Task& task = m_document->task();
-    const Friction friction{edited(m_mu, task.mu), m_coneEdges->value()};
+    // In the plane the cone always has two edges and the spin box is hidden: keep the task's value.
+    const Friction friction{edited(m_mu, task.mu), task.planar() ? task.coneEdges : m_coneEdges->value()};
     if (friction == Friction{task.mu, task.coneEdges})
         return;
     m_document->undoStack()->push(new SetFrictionCommand(m_document, friction));
