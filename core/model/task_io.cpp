@@ -101,6 +101,8 @@ public:
 
     bool start_object(std::size_t) override
     {
+        if (tooDeep())
+            return false;
         const std::string path = nextPath();
         Json* j = add(Json::object()) ? m_last : nullptr;
         m_stack.push_back({j, false, path, {}});
@@ -123,6 +125,8 @@ public:
     }
     bool start_array(std::size_t) override
     {
+        if (tooDeep())
+            return false;
         const std::string path = nextPath();
         Json* j = add(Json::array()) ? m_last : nullptr;
         m_stack.push_back({j, true, path, {}});
@@ -175,6 +179,19 @@ private:
         std::string path;
         std::string key;
     };
+
+    // Every open value keeps its field path, which grows with the depth: without a limit, a file
+    // of 100,000 brackets (200 KB) would need gigabytes. A task nests 7 levels at most.
+    static constexpr std::size_t kMaxDepth = 64;
+
+    bool tooDeep()
+    {
+        if (m_stack.size() < kMaxDepth)
+            return false;
+        error = Error{"", m_stack.size() > 1 ? m_stack[1].path : std::string(),
+                      "values nested more than " + std::to_string(kMaxDepth) + " levels deep; a task file needs 7 at most"};
+        return true;
+    }
 
     std::string nextPath() const
     {
