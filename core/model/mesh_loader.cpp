@@ -126,7 +126,8 @@ Expected<TriangleMesh> loadMesh(const std::filesystem::path& file, const MeshLoa
     const std::string name = file.string();
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec))
-        return fail(name, "", "mesh file not found");
+        return fail(name, "", std::filesystem::exists(file, ec) ? "expected a mesh file, found a folder or a device"
+                                                              : "mesh file not found");
     const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
     if (ec)
         return fail(name, "", "cannot read the file size: " + ec.message());
@@ -145,9 +146,13 @@ Expected<TriangleMesh> loadMesh(const std::filesystem::path& file, const MeshLoa
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
     const aiScene* scene = importer.ReadFile(
         name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
-    if (!scene || !scene->mRootNode)
-        return fail(name, "", std::string("not a readable mesh (STL, OBJ, DAE or PLY expected): ")
-                                  + importer.GetErrorString());
+    if (!scene || !scene->mRootNode) {
+        const std::string why = importer.GetErrorString();
+        // assimp's post-processing drops a file of bare vertices and then says "No meshes remaining".
+        if (why.find("No meshes remaining") != std::string::npos)
+            return fail(name, "", "mesh has no triangles");
+        return fail(name, "", "not a readable mesh (STL, OBJ, DAE or PLY expected): " + why);
+    }
 
     std::size_t faces = 0;
     for (unsigned i = 0; i < scene->mNumMeshes; ++i)
