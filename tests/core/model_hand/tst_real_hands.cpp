@@ -52,6 +52,7 @@ void TestRealHands::loads_data()
     QTest::newRow("allegro") << "allegro" << "4444" << 4;
     QTest::newRow("barrett") << "barrett" << "221" << 10;
     QTest::newRow("shadow") << "shadow" << "54445" << 12;
+    QTest::newRow("leap") << "leap" << "4444" << 4;
 }
 
 void TestRealHands::loads()
