@@ -71,6 +71,11 @@ Expected<LoadedTask> loadTask(const Task& task)
             return fail("", fmt::format("fingers[{}]", i), "finger '" + task.fingers[i] + "' is listed twice");
         loaded.fingers.push_back(index);
     }
+    if (task.declaredPlanar != h.planar())
+        return fail("", "hand.planar",
+                    std::string("the task says the hand is ") + (task.declaredPlanar ? "planar" : "spatial")
+                        + ", but its profile " + h.profilePath().filename().string() + " says "
+                        + (h.planar() ? "planar" : "spatial"));
     if (h.planar() && !loaded.object->planar())
         return fail("", "object", "the hand is planar, so the object must be planar too (a rectangle)");
     if (!h.planar() && loaded.object->planar())
@@ -289,6 +294,10 @@ public:
             m_givenQuality.push_back(quality(m_setup, g));
         m_enumerate = loaded.task->enumerateGrasps || loaded.task->grasps.empty();
         m_stride = std::max(1, loaded.task->graspStride);
+        // Valid grasps kept per start pose until max Q is known: a quarter of the memory budget.
+        const double poses = std::max<double>(1.0, static_cast<double>(estimatePlan(loaded, options).startPoses));
+        m_perPoseCap = static_cast<std::size_t>(std::clamp(
+            static_cast<double>(options.memoryLimitBytes) / 4.0 / (poses * sizeof(CompactCandidate)), 64.0, 4096.0));
     }
 
     const EvaluationSetup& setup() const { return m_setup; }
@@ -425,7 +434,7 @@ private:
         CandidateResult c;
         c.startPose = pose.index;
         c.contacts.resize(n);
-        const std::size_t perPoseCap = 4096;
+        const std::size_t perPoseCap = m_perPoseCap;
         const std::size_t keepLowest = static_cast<std::size_t>(std::max(16, 2 * m_options.topK));
         long long counter = 0;
         for (;;) {
@@ -456,6 +465,9 @@ private:
             } else {
                 auto cached = m_qualityCache.find(key);
                 if (cached == m_qualityCache.end()) {
+                    if (m_qualityCache.size() >= kQualityCacheEntries)
+                        m_qualityCache.clear(); // a cache: bounded memory, same results
+
                     cached = m_qualityCache.emplace(key, quality(m_setup, c.contacts)).first;
                     ++out.qualityEvaluations;
                 }
@@ -522,6 +534,8 @@ private:
     std::vector<double> m_givenQuality;
     bool m_enumerate = false;
     int m_stride = 1;
+    std::size_t m_perPoseCap = 4096;
+    static constexpr std::size_t kQualityCacheEntries = 1u << 22;
     // Q_g depends only on the contacts in O: computed once per grasp. One cache per worker.
     std::unordered_map<std::array<int, kMaxEnumeratedFingers>, double, ArrayHash> m_qualityCache;
 };

@@ -115,7 +115,7 @@ void TestTaskErrors::objectErrors_data()
                                 << "not a readable mesh (STL, OBJ, DAE or PLY expected): Failed to determine STL storage "
                                    "representation for " + objects + "/not_a_mesh.stl.";
     QTest::newRow("points only") << "points_only_mesh.json" << "points_only.obj" << ""
-                                 << "not a readable mesh (STL, OBJ, DAE or PLY expected): No meshes remaining";
+                                 << "mesh has no triangles";
     QTest::newRow("open mesh") << "open_mesh_without_mass.json" << "open_box.obj" << "object.mass"
                                << "the mesh is not closed (4 boundary or non-manifold edges), so its volume is unreliable: give the mass";
     QTest::newRow("non-manifold mesh") << "non_manifold_mesh_without_mass.json" << "fin_cube.obj" << "object.mass"

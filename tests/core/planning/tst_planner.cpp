@@ -85,6 +85,9 @@ private slots:
     void resultFileRoundTrip();
     void viaPointsAreInEquilibrium();
     void problem1MatchesThePaper();
+    void penaltiesFollowTheEquations();
+    void frictionModelKeepsForcesInTheCones();
+    void automaticRegionFollowsTheWorkspace();
     void cancelGivesPartialResult();
     void estimateRefusesHugeSearches();
 };
@@ -263,6 +266,100 @@ void TestPlanner::problem1MatchesThePaper()
             QVERIFY(c.parts.q >= 0 && c.parts.a >= 0 && c.parts.fc >= 0 && c.parts.tau >= 0);
             QVERIFY(c.parts.fc <= r.viaPoints + 1e-12);
         }
+    }
+}
+
+void TestPlanner::penaltiesFollowTheEquations()
+{
+    // Every reported part recomputed by hand from the via-point states, eqs. (1), (2), (5), (8)–(10).
+    const Planned p = prepare(reducedTask("paper_problem1_2d.json"));
+    const PlanResult r = run(p, PlanOptions{});
+    const Task& task = *p.loaded.task;
+    const double theta = std::atan(task.mu);
+    int totalDofs = 0;
+    for (int f : p.loaded.fingers)
+        totalDofs += p.loaded.hand->fingers()[static_cast<std::size_t>(f)].dofCount();
+    const double n = static_cast<double>(p.loaded.fingers.size());
+    int checked = 0;
+    for (const CandidateResult& c : r.candidates) {
+        if (!c.valid())
+            continue;
+        for (const ViaPointResult& v : c.via) {
+            double pq = 0, pa = 0, ptau = 0;
+            for (std::size_t i = 0; i < v.fingers.size(); ++i) {
+                const Finger& f = p.loaded.hand->fingers()[static_cast<std::size_t>(p.loaded.fingers[i])];
+                const FingerState& s = v.fingers[i];
+                double worst = 0;
+                for (int j = 0; j < f.dofCount(); ++j) {
+                    const FingerDof& d = f.dofs[static_cast<std::size_t>(j)];
+                    pq += std::exp(task.lambdaQ * (d.lower - s.q[j])) + std::exp(task.lambdaQ * (s.q[j] - d.upper));
+                    worst = std::max(worst, std::abs(s.tau[j]) / d.effort);
+                }
+                QVERIFY(worst <= 1.0);
+                ptau += worst;
+                pa += std::exp(task.lambdaA * (s.beta - f.contactAngle - theta));
+                QVERIFY(s.beta <= f.contactAngle + theta + 1e-9);
+            }
+            QVERIFY(std::abs(v.parts.q - pq / totalDofs) < 1e-12);
+            QVERIFY(std::abs(v.parts.a - pa / n) < 1e-12);
+            QVERIFY(std::abs(v.parts.tau - ptau / n) < 1e-9);
+            QVERIFY(std::abs(v.parts.fc - (r.maxQuality - c.qualityEpsilon) / r.maxQuality) < 1e-12);
+        }
+        ++checked;
+    }
+    QVERIFY(checked > 0);
+}
+
+void TestPlanner::frictionModelKeepsForcesInTheCones()
+{
+    Task t = reducedTask("paper_problem1_2d.json");
+    t.forceModel = ForceModel::Friction;
+    const Planned p = prepare(t);
+    const PlanResult r = run(p, PlanOptions{});
+    QCOMPARE(QString::fromStdString(r.forceModel), QString("friction"));
+    const Vec3 fExt = t.externalForce(p.loaded.object->mass());
+    int checked = 0;
+    for (const CandidateResult& c : r.candidates) {
+        if (!c.valid())
+            continue;
+        for (const ViaPointResult& v : c.via) {
+            Vec3 total = fExt;
+            for (std::size_t i = 0; i < v.fingers.size(); ++i) {
+                const Vec3 n_H = v.X_HO.linear() * c.contacts[i].n_O;
+                const Vec3& f = v.fingers[i].force_H;
+                total += f;
+                // Inside the (linearised, so inscribed) friction cone around the inward normal.
+                const double along = f.dot(n_H);
+                QVERIFY(along >= -1e-9);
+                QVERIFY((f - along * n_H).norm() <= t.mu * along + 1e-7);
+            }
+            QVERIFY(total.norm() < 1e-7);
+        }
+        ++checked;
+    }
+    QVERIFY(checked > 0);
+}
+
+void TestPlanner::automaticRegionFollowsTheWorkspace()
+{
+    Task t = reducedTask("paper_problem3_2d.json");
+    t.region.automatic = true;
+    t.region.step = Vec3(0.5, 0.5, 0.0);
+    const Planned p = prepare(t);
+    const PlanResult r = run(p, PlanOptions{});
+    QVERIFY(r.poses.size() > 4);
+    Eigen::AlignedBox3d workspace;
+    for (const FingerMap& m : p.maps->fingers())
+        workspace.extend(m.bounds());
+    const double grow = p.loaded.object->maxRadius();
+    for (const StartPoseResult& pose : r.poses) {
+        // Shifted against the motion (down 0.5, then right 0.5): every via point stays in the grown box.
+        for (const Motion& m : t.waypoints) {
+            const Vec3 at = pose.position + m.dp;
+            QVERIFY(at.x() >= workspace.min().x() - grow - 1e-9 && at.x() <= workspace.max().x() + grow + 1e-9);
+            QVERIFY(at.y() >= workspace.min().y() - grow - 1e-9 && at.y() <= workspace.max().y() + grow + 1e-9);
+        }
+        QCOMPARE(pose.position.z(), 0.0);
     }
 }
 
