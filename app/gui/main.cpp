@@ -180,10 +180,12 @@ int main(int argc, char** argv)
                     QCoreApplication::exit(1);
                 }
             });
+        } else if (parser.value(layers).contains(QLatin1String("workspace"))) {
+            // The workspace maps are built in the background: wait for them.
+            QObject::connect(&window, &dexplan::app::MainWindow::workspaceShown, &window,
+                             [&window, shot] { finishScreenshot(window, shot); });
         } else {
-            // The workspace maps, if asked for, are built in the background: give them time.
-            const int delay = parser.value(layers).contains(QLatin1String("workspace")) ? 4000 : 0;
-            QTimer::singleShot(delay, &window, [&window, shot] { finishScreenshot(window, shot); });
+            QTimer::singleShot(0, &window, [&window, shot] { finishScreenshot(window, shot); });
         }
     }
     return app.exec();

@@ -39,6 +39,7 @@
 #include <QPainter>
 #include <QProgressBar>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSlider>
 #include <QStatusBar>
@@ -452,7 +453,9 @@ void MainWindow::createDocks()
     taskScroll->setWidget(m_taskPanel);
     taskScroll->setWidgetResizable(true);
     taskScroll->setFrameShape(QFrame::NoFrame);
-    taskScroll->setMinimumWidth(m_taskPanel->sizeHint().width() + 24);
+    taskScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    // As wide as the panel needs, so that nothing is cut off (see eventFilter); it scrolls vertically only.
+    m_taskPanel->installEventFilter(this);
     m_taskDock = makeDock(tr("Task"), QStringLiteral("TaskDock"), taskScroll, Qt::LeftDockWidgetArea);
 
     auto* motion = new QWidget;
@@ -486,6 +489,18 @@ void MainWindow::createDocks()
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
 }
 
+bool MainWindow::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched == m_taskPanel && event->type() == QEvent::LayoutRequest) {
+        // The panel's needs change with the task (hand, problem): keep its dock wide enough.
+        auto* scroll = static_cast<QScrollArea*>(m_taskDock->widget());
+        const int needed = m_taskPanel->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() + 6;
+        if (scroll->minimumWidth() < needed)
+            scroll->setMinimumWidth(needed);
+    }
+    return QMainWindow::eventFilter(watched, event);
+}
+
 void MainWindow::showEvent(QShowEvent* event)
 {
     QMainWindow::showEvent(event);
@@ -494,7 +509,7 @@ void MainWindow::showEvent(QShowEvent* event)
         m_layoutPending = false;
         QTimer::singleShot(0, this, [this] {
             resizeDocks({m_resultsDock}, {std::max(200, height() * 3 / 10)}, Qt::Vertical);
-            resizeDocks({m_taskDock}, {std::min(400, width() / 3)}, Qt::Horizontal);
+            resizeDocks({m_taskDock}, {m_taskDock->widget()->minimumWidth()}, Qt::Horizontal);
         });
     }
 }
@@ -1134,6 +1149,7 @@ void MainWindow::requestWorkspace()
         }
         m_scene->setWorkspace(watcher->result());
         statusBar()->showMessage(tr("Workspace shown"), 3000);
+        emit workspaceShown();
     });
     watcher->setFuture(QtConcurrent::run([shared, fingers, settings, cache] {
         std::vector<std::vector<Vec3>> points(shared->fingers().size());

@@ -89,10 +89,13 @@ public slots:
 signals:
     /// Planning ended (finished, failed or cancelled).
     void planningEnded();
+    /// The workspace points were computed and are in the scene.
+    void workspaceShown();
 
 protected:
     void closeEvent(QCloseEvent* event) override;
     void showEvent(QShowEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 

@@ -365,6 +365,16 @@ QVector3D Viewport::worldAt(const QPoint& position) const
     return toQt(volume.getPlanePoint(c.camera->focalDistance.getValue(), normalized));
 }
 
+QPointF Viewport::screenPosition(const QVector3D& world) const
+{
+    const Coin& c = *m_coin;
+    const float w = float(std::max(1, width()));
+    const float h = float(std::max(1, height()));
+    SbVec3f screen;
+    c.camera->getViewVolume(w / h).projectToScreen(toSb(world), screen);
+    return {double(screen[0] * w), double((1.0f - screen[1]) * h)};
+}
+
 QImage Viewport::grabImage()
 {
     return grabFramebuffer();

@@ -4,6 +4,7 @@
 #include <QImage>
 #include <QOpenGLWidget>
 #include <QPoint>
+#include <QPointF>
 #include <QString>
 #include <QVector3D>
 
@@ -68,6 +69,9 @@ public:
 
     /// The point under a widget position on the plane z = 0 (2-D mode) or on the focal plane.
     QVector3D worldAt(const QPoint& position) const;
+
+    /// Where a world point appears in the widget (logical pixels).
+    QPointF screenPosition(const QVector3D& world) const;
 
     /// Renders the current view into an image of the widget's size in device pixels.
     QImage grabImage();

@@ -16,6 +16,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMimeData>
+#include <QMouseEvent>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -64,6 +65,9 @@ private slots:
     void droppingAMeshMakesItTheObject();
     void plansAndShowsTheBestCandidate();
     void windowGrabShowsTheScene();
+    void draggingAWaypointMovesIt();
+    void ctrlClickAddsAWaypoint();
+    void clickingTheObjectPlacesAPickedContact();
 
 private:
     QTemporaryDir m_settings;
@@ -241,6 +245,89 @@ void TestMainWindow::windowGrabShowsTheScene()
         blue = qBlue(c) > qRed(c) + 40 && qBlue(c) > 150;
     }
     QVERIFY(blue);
+}
+
+namespace {
+
+void sendMouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons,
+               Qt::KeyboardModifiers modifiers = Qt::NoModifier)
+{
+    QMouseEvent event(type, at, w->mapToGlobal(at), button, buttons, modifiers);
+    QApplication::sendEvent(w, &event);
+}
+
+void click(QWidget* w, QPointF at, Qt::KeyboardModifiers modifiers = Qt::NoModifier)
+{
+    sendMouse(w, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, modifiers);
+    sendMouse(w, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton, modifiers);
+}
+
+} // namespace
+
+void TestMainWindow::draggingAWaypointMovesIt()
+{
+    QVERIFY(m_window->openFile(kSample, true));
+    ui::Viewport* view = m_window->viewport();
+    QTest::qWait(100);
+    // The waypoint is 0.25 below the first start pose (0, 0.5).
+    const QPointF from = view->screenPosition(QVector3D(0.0f, 0.25f, 0.03f));
+    const QPointF to = from + QPointF(60, 0);
+    const QVector3D expectedShift = view->worldAt(to.toPoint()) - view->worldAt(from.toPoint());
+    QVERIFY(expectedShift.x() > 0.05f);
+    sendMouse(view, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+    for (int i = 1; i <= 12; ++i)
+        sendMouse(view, QEvent::MouseMove, from + (to - from) * i / 12.0, Qt::NoButton, Qt::LeftButton);
+    sendMouse(view, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+    // The drop reaches the document from the event loop, as one undoable command.
+    QTRY_COMPARE(m_window->document()->undoStack()->count(), 1);
+    const Vec3 dp = m_window->document()->task().waypoints[0].dp;
+    QVERIFY2(std::abs(dp.x() - expectedShift.x()) < 0.1 * expectedShift.x(),
+             qPrintable(QStringLiteral("moved %1, expected %2").arg(dp.x()).arg(expectedShift.x())));
+    QVERIFY(std::abs(dp.y() + 0.25) < 0.02);
+    QCOMPARE(dp.z(), 0.0);
+    m_window->document()->undoStack()->undo();
+    QCOMPARE(m_window->document()->task().waypoints[0].dp, Vec3(0, -0.25, 0));
+}
+
+void TestMainWindow::ctrlClickAddsAWaypoint()
+{
+    QVERIFY(m_window->openFile(kSample, true));
+    ui::Viewport* view = m_window->viewport();
+    QTest::qWait(100);
+    // On empty background, away from the hand: (0.6, 0.9) in H.
+    const QPointF at = view->screenPosition(QVector3D(0.6f, 0.9f, 0.0f));
+    click(view, at, Qt::ControlModifier);
+    const auto& waypoints = m_window->document()->task().waypoints;
+    QCOMPARE(waypoints.size(), std::size_t(2));
+    const Vec3 expected = Vec3(0.6, 0.9, 0.0) - Vec3(0, 0.5, 0);
+    QVERIFY2((waypoints[1].dp - expected).norm() < 0.02,
+             qPrintable(QStringLiteral("(%1, %2, %3)").arg(waypoints[1].dp.x()).arg(waypoints[1].dp.y()).arg(waypoints[1].dp.z())));
+    QCOMPARE(waypoints[1].dp.z(), 0.0);
+}
+
+void TestMainWindow::clickingTheObjectPlacesAPickedContact()
+{
+    QVERIFY(m_window->openFile(kSample, true));
+    ui::Viewport* view = m_window->viewport();
+    QTest::qWait(100);
+    m_window->taskPanel()->addGrasp(); // grasp I, no contacts yet
+    const int grasp = int(m_window->document()->task().grasps.size()) - 1;
+    // "Pick" for the left finger, then a click on the object near its left side (O: (-0.2, 0.1)).
+    QMetaObject::invokeMethod(m_window->taskPanel(), "pickContactRequested", Q_ARG(int, grasp),
+                              Q_ARG(QString, QStringLiteral("left")));
+    const QPointF at = view->screenPosition(QVector3D(-0.2f, 0.6f, 0.025f));
+    click(view, at);
+    const CandidateGrasp& g = m_window->document()->task().grasps[std::size_t(grasp)];
+    QCOMPARE(g.contacts.size(), std::size_t(1));
+    QCOMPARE(g.contacts[0].finger, std::string("left"));
+    // Snapped to the rectangle's left side, with the inward normal +x.
+    QVERIFY(std::abs(g.contacts[0].point.x() + 0.25) < 1e-9);
+    QVERIFY(std::abs(g.contacts[0].point.y() - 0.1) < 0.02);
+    QVERIFY(g.contacts[0].normal.has_value());
+    QVERIFY((*g.contacts[0].normal - Vec3(1, 0, 0)).norm() < 1e-9);
+    // Picking is over: another click adds nothing.
+    click(view, at);
+    QCOMPARE(m_window->document()->task().grasps[std::size_t(grasp)].contacts.size(), std::size_t(1));
 }
 
 int main(int argc, char** argv)
