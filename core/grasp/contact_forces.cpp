@@ -154,9 +154,23 @@ ForceSolution solveMinNormForces(const ForceProblem& problem)
         return solution;
     const Eigen::MatrixXd G = graspMatrix(problem.p, problem.friction.planar);
     const Eigen::VectorXd wrench = externalWrench(problem);
-    // The complete orthogonal decomposition gives G⁺ also when G is rank-deficient.
-    const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(G);
-    const Eigen::VectorXd f = -cod.solve(wrench);
+    // With G of full row rank, G⁺ w = Gᵀ (G Gᵀ)⁻¹ w: a 3 × 3 or 6 × 6 solve, the common case
+    // in the planner's inner loop. Ill-conditioned G Gᵀ falls back to the complete orthogonal
+    // decomposition, which gives G⁺ also when G is rank-deficient.
+    using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+    const Small A = G * G.transpose();
+    const Eigen::LDLT<Small> ldlt(A);
+    const auto& d = ldlt.vectorD();
+    const double dMax = d.cwiseAbs().maxCoeff(), dMin = d.minCoeff();
+    Eigen::VectorXd f;
+    Eigen::Index rank = G.rows();
+    if (ldlt.info() == Eigen::Success && dMin > 1e-12 * std::max(dMax, 1e-300)) {
+        f = -G.transpose() * ldlt.solve(wrench);
+    } else {
+        const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(G);
+        f = -cod.solve(wrench);
+        rank = cod.rank();
+    }
     solution.f.resize(problem.p.size());
     for (std::size_t i = 0; i < problem.p.size(); ++i)
         solution.f[i] = f.segment<3>(3 * static_cast<Eigen::Index>(i));
@@ -164,7 +178,7 @@ ForceSolution solveMinNormForces(const ForceProblem& problem)
     solution.solved = solution.equilibriumError <= equilibriumBound(wrench);
     if (!solution.solved) {
         solution.failure = text("the contacts cannot balance the external wrench (grasp matrix rank ",
-                                cod.rank(), " of ", G.rows(), "): least-squares residual ",
+                                rank, " of ", G.rows(), "): least-squares residual ",
                                 solution.equilibriumError);
     }
     return solution;
