@@ -5,6 +5,8 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 bash scripts/install-deps.sh
+# Let ccache share compiled objects between clones in different folders.
+export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)"
 task="$root/samples/tasks/paper_problem1_2d.json"
