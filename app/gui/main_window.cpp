@@ -280,7 +280,9 @@ void MainWindow::createActions()
     m_conesAction = make(tr("Friction &Cones"), QKeySequence(tr("C")), tr("Show the friction cones at the contacts"));
     m_ghostsAction = make(tr("&Waypoint Ghosts"), QKeySequence(tr("G")), tr("Show the object at each waypoint"));
     m_markersAction = make(tr("Result &Markers"), QKeySequence(tr("M")), tr("Show the planned start poses coloured by penalty"));
-    for (QAction* a : {m_shellAction, m_workspaceAction, m_conesAction, m_ghostsAction, m_markersAction})
+    m_seeThroughAction = make(tr("See-&Through Object"), QKeySequence(tr("X")),
+                              tr("Draw the object translucent; clicks reach waypoints and arrows inside it"));
+    for (QAction* a : {m_shellAction, m_workspaceAction, m_conesAction, m_ghostsAction, m_markersAction, m_seeThroughAction})
         a->setCheckable(true);
     m_conesAction->setChecked(true);
     m_ghostsAction->setChecked(true);
@@ -313,7 +315,7 @@ void MainWindow::createActions()
         const QSignalBlocker block(m_planarAction);
         m_planarAction->setChecked(m_viewport->planarMode());
     });
-    for (QAction* a : {m_shellAction, m_conesAction, m_ghostsAction, m_markersAction})
+    for (QAction* a : {m_shellAction, m_conesAction, m_ghostsAction, m_markersAction, m_seeThroughAction})
         connect(a, &QAction::toggled, this, &MainWindow::applyLayers);
     connect(m_workspaceAction, &QAction::toggled, this, [this](bool on) {
         applyLayers();
@@ -377,6 +379,7 @@ void MainWindow::createMenus()
     view->addAction(m_conesAction);
     view->addAction(m_ghostsAction);
     view->addAction(m_markersAction);
+    view->addAction(m_seeThroughAction);
     view->addSeparator();
     QMenu* panels = view->addMenu(tr("&Panels"));
     for (QDockWidget* dock : {m_taskDock, m_motionDock, m_resultsDock, m_historyDock})
@@ -522,7 +525,10 @@ void MainWindow::applyLayers()
     layers.frictionCones = m_conesAction->isChecked();
     layers.ghosts = m_ghostsAction->isChecked();
     layers.markers = m_markersAction->isChecked();
+    layers.seeThrough = m_seeThroughAction->isChecked();
     m_scene->setLayers(layers);
+    // A see-through object lets clicks through, except while a contact is being placed on it.
+    m_scene->setObjectPickable(!layers.seeThrough || !m_pickFinger.isEmpty());
 }
 
 void MainWindow::updateActions()
@@ -1074,6 +1080,7 @@ void MainWindow::beginContactPick(int grasp, const QString& finger)
     m_pickFinger = finger;
     m_viewport->setCursor(Qt::CrossCursor);
     m_cancelPickAction->setEnabled(true);
+    applyLayers();
     statusBar()->showMessage(tr("Click on the object to place the contact of %1 (Esc cancels)").arg(finger));
     m_viewport->setFocus();
 }
@@ -1084,6 +1091,7 @@ void MainWindow::endContactPick()
     m_pickFinger.clear();
     m_viewport->unsetCursor();
     m_cancelPickAction->setEnabled(false);
+    applyLayers();
 }
 
 void MainWindow::placeContact(const Vec3& point_H, const Vec3& outwardNormal_H)

@@ -165,6 +165,7 @@ private:
     QAction* m_conesAction = nullptr;
     QAction* m_ghostsAction = nullptr;
     QAction* m_markersAction = nullptr;
+    QAction* m_seeThroughAction = nullptr;
     QAction* m_planAction = nullptr;
     QAction* m_cancelAction = nullptr;
     QAction* m_cancelPickAction = nullptr;

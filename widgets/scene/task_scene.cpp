@@ -192,8 +192,19 @@ void TaskScene::showCandidate(const CandidateResult* candidate, int via)
 
 void TaskScene::setLayers(const SceneLayers& layers)
 {
+    const bool rebuild = layers.seeThrough != m_layers.seeThrough;
     m_layers = layers;
+    if (rebuild)
+        rebuildObject();
     applyVisibility();
+}
+
+void TaskScene::setObjectPickable(bool pickable)
+{
+    if (pickable == m_objectPickable)
+        return;
+    m_objectPickable = pickable;
+    rebuildObject();
 }
 
 void TaskScene::setEditable(bool editable)
@@ -242,10 +253,12 @@ void TaskScene::rebuildObject()
     m_objectLayer->addChild(m_objectTransform);
     // A planar task lives in the plane z = 0, inside the thin object: draw it see-through.
     QColor colour = kObjectColour;
-    if (m_task.planar())
+    if (m_task.planar() || m_layers.seeThrough)
         colour.setAlphaF(0.55f);
     SoSeparator* surface = makeMesh(m_object->surface(), colour);
     setTag(surface, "object");
+    if (!m_objectPickable)
+        surface->insertChild(unpickable(), 0);
     m_objectLayer->addChild(surface);
 
     // The point shell with its inward normals as short lines.
@@ -467,7 +480,7 @@ void TaskScene::rebuildRegion()
                     grid.emplace_back(region.min.x() + double(i) * region.step.x(),
                                       region.min.y() + double(j) * region.step.y(),
                                       region.min.z() + double(k) * region.step.z());
-        box->addChild(makePoints(grid, {kRegionColour.darker(150)}, 3.0f));
+        box->addChild(makePoints(grid, {kRegionColour.darker(120)}, 2.0f));
     }
     m_regionLayer->addChild(box);
 }
@@ -578,7 +591,7 @@ void TaskScene::setResultMarkers(const PlanResult* result)
                                                           : QColor(150, 150, 150));
         m_markerPoses.push_back(index);
     }
-    SoSeparator* markers = makePoints(points, colours, 9.0f);
+    SoSeparator* markers = makePoints(points, colours, 6.0f);
     setTag(markers, "marker");
     m_markersLayer->addChild(markers);
 }

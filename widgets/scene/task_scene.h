@@ -34,6 +34,7 @@ struct SceneLayers {
     bool force = true;            ///< the external force at the CM
     bool region = true;           ///< start region box (Problems 2, 3) or the given start poses (Problem 1)
     bool markers = true;          ///< result start poses coloured by their best penalty
+    bool seeThrough = false;      ///< the object translucent (always so in planar tasks)
 };
 
 /// The 3-D scene of a task: the hand at a configuration, the object at a pose, the motion path
@@ -84,6 +85,9 @@ public:
 
     void setLayers(const SceneLayers& layers);
     const SceneLayers& layers() const { return m_layers; }
+
+    /// Whether clicks can hit the object; a see-through object lets clicks reach what is inside it.
+    void setObjectPickable(bool pickable);
 
     /// Whether waypoints and the force arrow can be dragged.
     void setEditable(bool editable);
@@ -165,6 +169,7 @@ private:
     std::vector<std::vector<Vec3>> m_workspace;
     SceneLayers m_layers;
     bool m_editable = true;
+    bool m_objectPickable = true;
     double m_forceScale = 0.0;
     std::vector<std::unique_ptr<DragContext>> m_drags;
 };
