@@ -60,3 +60,8 @@ endif()
 if(DEXPLAN_BUILD_BENCHMARKS)
     add_subdirectory(benchmarks)
 endif()
+
+option(DEXPLAN_BUILD_FUZZERS "Build the libFuzzer targets (clang; see fuzz/clang-fuzz.cmake)" OFF)
+if(DEXPLAN_BUILD_FUZZERS)
+    add_subdirectory(fuzz)
+endif()
