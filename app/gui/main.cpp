@@ -46,6 +46,7 @@ struct Screenshot {
     QString view;
     QStringList layers;
     QString tab;
+    int resultsHeight = 0;       // 0: as laid out
 };
 
 void finishScreenshot(dexplan::app::MainWindow& window, const Screenshot& shot)
@@ -66,6 +67,8 @@ void finishScreenshot(dexplan::app::MainWindow& window, const Screenshot& shot)
         window.resultsPanel()->showTab(ResultsPanel::Tab::HeatMap);
     else if (shot.tab == QLatin1String("chart"))
         window.resultsPanel()->showTab(ResultsPanel::Tab::Chart);
+    if (shot.resultsHeight > 0)
+        window.setResultsHeight(shot.resultsHeight);
     // Let layouts settle and the view render, then grab.
     QTimer::singleShot(600, &window, [&window, shot] {
         const QImage image = window.grabWindow();
@@ -112,7 +115,10 @@ int main(int argc, char** argv)
     const QCommandLineOption tab(QStringLiteral("tab"),
                                  QStringLiteral("Results tab to show: poses, candidates, via, heatmap, chart."),
                                  QStringLiteral("name"));
-    parser.addOptions({language, screenshot, size, plan, candidate, via, view, layers, tab});
+    const QCommandLineOption resultsHeight(QStringLiteral("results-height"),
+                                           QStringLiteral("With --screenshot: height of the results panel in pixels."),
+                                           QStringLiteral("pixels"));
+    parser.addOptions({language, screenshot, size, plan, candidate, via, view, layers, tab, resultsHeight});
     parser.process(app);
 
     // A screenshot run neither reads nor writes the user's settings.
@@ -136,6 +142,7 @@ int main(int argc, char** argv)
         const QStringList wh = parser.value(size).split(QLatin1Char('x'));
         if (wh.size() == 2)
             window.resize(wh[0].toInt(), wh[1].toInt());
+        shot.resultsHeight = parser.value(resultsHeight).toInt();
     }
     window.show();
 

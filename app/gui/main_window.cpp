@@ -781,6 +781,12 @@ void MainWindow::exportViewImage()
     statusBar()->showMessage(tr("Saved the view to %1").arg(shortPath(file)), 4000);
 }
 
+void MainWindow::setResultsHeight(int pixels)
+{
+    m_resultsDock->show();
+    resizeDocks({m_resultsDock}, {pixels}, Qt::Vertical);
+}
+
 QImage MainWindow::grabWindow()
 {
     return grab().toImage();

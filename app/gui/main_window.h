@@ -59,6 +59,9 @@ public:
     /// The folders searched for bundled samples, existing ones first.
     static QStringList sampleFolders();
 
+    /// Gives the results dock this height (pixels), the view the rest.
+    void setResultsHeight(int pixels);
+
     /// Renders the window into an image (the 3-D view included).
     QImage grabWindow();
 

@@ -1,5 +1,7 @@
 #include "widgets/scene/coin_nodes.h"
 
+#include "widgets/plots/heat_map_widget.h"
+
 #include <Inventor/nodes/SoBaseColor.h>
 #include <Inventor/nodes/SoCone.h>
 #include <Inventor/nodes/SoCoordinate3.h>
@@ -336,8 +338,8 @@ SoSeparator* makeTriad(const Pose& X, double length)
 QColor penaltyColour(double value, double lo, double hi)
 {
     const double t = hi > lo ? std::clamp((value - lo) / (hi - lo), 0.0, 1.0) : 0.0;
-    // Green (120°) through yellow (60°) to red (0°).
-    return QColor::fromHsvF(float((1.0 - t) / 3.0), 0.85f, 0.9f);
+    // The heat map's colour bar, so that the view and the plot read alike.
+    return HeatMapWidget::colorAt(t);
 }
 
 QColor fingerColour(int finger)

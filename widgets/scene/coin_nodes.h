@@ -74,7 +74,7 @@ SoSeparator* makeBox(const Vec3& lo, const Vec3& hi, const QColor& colour, float
 /// A frame triad (x red, y green, z blue) of the given axis length at pose X.
 SoSeparator* makeTriad(const Pose& X, double length);
 
-/// Colour for a penalty value in [lo, hi] on a green–yellow–red ramp (green is low, better).
+/// Colour for a penalty value in [lo, hi] on the heat map's colour bar (lo is best).
 QColor penaltyColour(double value, double lo, double hi);
 
 /// A distinct colour per finger index.

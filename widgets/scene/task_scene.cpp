@@ -379,6 +379,7 @@ SoSeparator* TaskScene::makeDragHandle(const Vec3& position, double radius, cons
         ball->addChild(makeBall(colour));
         root->addChild(ball);
     }
+    context->dragger->addStartCallback(&TaskScene::dragStart, context.get());
     context->dragger->addMotionCallback(&TaskScene::dragMotion, context.get());
     context->dragger->addFinishCallback(&TaskScene::dragFinish, context.get());
     m_drags.push_back(std::move(context));
@@ -393,6 +394,12 @@ Vec3 TaskScene::draggerPosition(const DragContext& context) const
     else if (auto* dp = dynamic_cast<SoDragPointDragger*>(context.dragger))
         t = dp->translation.getValue();
     return fromSb(t) * context.scale;
+}
+
+void TaskScene::dragStart(void* data, SoDragger*)
+{
+    auto* context = static_cast<DragContext*>(data);
+    context->startPosition = context->scene->draggerPosition(*context);
 }
 
 void TaskScene::dragMotion(void* data, SoDragger*)
@@ -417,6 +424,9 @@ void TaskScene::dragFinish(void* data, SoDragger*)
     auto* context = static_cast<DragContext*>(data);
     TaskScene* self = context->scene;
     const Vec3 p = self->draggerPosition(*context);
+    // A click without a move is no edit (and must not round the value through the dragger's floats).
+    if (p == context->startPosition)
+        return;
     const int index = context->index;
     const Vec3 start = self->m_X_HO.translation();
     const double forceScale = self->m_forceScale;

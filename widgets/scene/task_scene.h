@@ -115,6 +115,7 @@ private:
         int index = -1;     // waypoint index, -1 for the force
         double scale = 1.0; // world units per dragger unit
         SoDragger* dragger = nullptr;
+        Vec3 startPosition = Vec3::Zero(); // where the drag began, m
     };
 
     void rebuildObject();
@@ -128,6 +129,7 @@ private:
     void updateForceScale(bool reset);
     SoSeparator* makeDragHandle(const Vec3& position, double radius, const QColor& colour, int index);
     Vec3 draggerPosition(const DragContext& context) const;
+    static void dragStart(void* data, SoDragger* dragger);
     static void dragMotion(void* data, SoDragger* dragger);
     static void dragFinish(void* data, SoDragger* dragger);
     double markerRadius() const;

@@ -561,6 +561,10 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event)
     if (m_sceneGrabbed) {
         sendToScene(event, kReleaseEvent);
         m_sceneGrabbed = false;
+        // A click on a dragger (without dragging it) still selects what it belongs to.
+        if (!m_moved && event->button() == Qt::LeftButton)
+            if (const auto hit = pickAt(position))
+                emit picked(*hit, event->modifiers());
         return;
     }
     const bool click = !m_moved && event->button() == Qt::LeftButton;

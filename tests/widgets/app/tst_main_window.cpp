@@ -67,6 +67,7 @@ private slots:
     void windowGrabShowsTheScene();
     void draggingAWaypointMovesIt();
     void ctrlClickAddsAWaypoint();
+    void clickAndDeleteRemovesAWaypoint();
     void clickingTheObjectPlacesAPickedContact();
 
 private:
@@ -303,6 +304,24 @@ void TestMainWindow::ctrlClickAddsAWaypoint()
     QVERIFY2((waypoints[1].dp - expected).norm() < 0.02,
              qPrintable(QStringLiteral("(%1, %2, %3)").arg(waypoints[1].dp.x()).arg(waypoints[1].dp.y()).arg(waypoints[1].dp.z())));
     QCOMPARE(waypoints[1].dp.z(), 0.0);
+}
+
+void TestMainWindow::clickAndDeleteRemovesAWaypoint()
+{
+    QVERIFY(m_window->openFile(kSample, true));
+    ui::Viewport* view = m_window->viewport();
+    QTest::qWait(100);
+    view->setFocus();
+    click(view, view->screenPosition(QVector3D(0.0f, 0.25f, 0.03f)));
+    QCOMPARE(m_window->motionEditor()->currentWaypoint(), 0);
+    // Shortcuts need the window active.
+    m_window->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(m_window));
+    view->setFocus();
+    QTest::keyClick(view, Qt::Key_Delete);
+    QVERIFY(m_window->document()->task().waypoints.empty());
+    m_window->document()->undoStack()->undo();
+    QCOMPARE(m_window->document()->task().waypoints.size(), std::size_t(1));
 }
 
 void TestMainWindow::clickingTheObjectPlacesAPickedContact()
