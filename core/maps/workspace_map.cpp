@@ -490,18 +490,24 @@ std::string deserialize(const std::string& data, const std::string& key, const M
             || !r.get(dims[0]) || !r.get(dims[1]) || !r.get(dims[2]) || !r.get(cells))
             return "truncated finger header";
         d.planar = planar != 0;
+        // The grid has a byte per voxel in the file: a grid larger than the file is damaged (and is
+        // never allocated; the product is bounded before it could overflow).
+        std::uint64_t product = 1;
         for (int a = 0; a < 3; ++a) {
             if (dims[a] < 0)
                 return "negative grid size";
             d.dims[static_cast<std::size_t>(a)] = dims[a];
+            if (dims[a] != 0 && product > data.size() / static_cast<std::uint64_t>(dims[a]))
+                return "grid larger than the file";
+            product *= static_cast<std::uint64_t>(dims[a]);
         }
-        if (cells != static_cast<std::uint64_t>(dims[0]) * static_cast<std::uint64_t>(dims[1]) * static_cast<std::uint64_t>(dims[2]))
+        if (cells != product)
             return "grid size mismatch";
         d.marked.resize(cells);
         if (!r.bytes(d.marked.data(), cells) || !r.get(samples) || !r.get(dof) || dof < 0 || dof > 64)
             return "truncated voxels";
         d.markedCount = static_cast<std::size_t>(std::count(d.marked.begin(), d.marked.end(), std::uint8_t(1)));
-        if (samples > data.size())
+        if (samples > data.size() / (6 * sizeof(double))) // each sample stores its centre and pad normal at least
             return "sample count mismatch";
         d.samples.resize(samples);
         for (FeasibilitySample& smp : d.samples) {
@@ -627,9 +633,10 @@ Expected<HandMaps> loadOrBuildHandMaps(const HandModel& hand, std::span<const in
     }
     std::filesystem::rename(temp, file, ec);
     if (ec) {
+        const std::string why = ec.message();
         std::filesystem::remove(temp, ec);
         if (warnings)
-            warnings->push_back(file.string() + ": cannot write the map cache (" + ec.message() + ")");
+            warnings->push_back(file.string() + ": cannot write the map cache (" + why + ")");
     }
     return built;
 }
