@@ -337,14 +337,19 @@ SoSeparator* TaskScene::makeDragHandle(const Vec3& position, double radius, cons
 {
     auto* root = new SoSeparator;
     setTag(root, index >= 0 ? "waypoint_" + std::to_string(index) : std::string("force"));
+    // Coin's point dragger is drawn about 2 units across: in space it is sized to be grabbed
+    // easily next to the object; the planar handle is the sphere itself.
+    double scale = radius;
+    if (!m_task.planar())
+        scale = std::max(4.0 * radius, m_object ? 0.08 * m_object->bounds().diagonal().norm() : 0.0);
     auto context = std::make_unique<DragContext>();
     context->scene = this;
     context->index = index;
-    context->scale = radius;
+    context->scale = scale;
     auto* scaleNode = new SoScale;
-    scaleNode->scaleFactor.setValue(float(radius), float(radius), float(radius));
+    scaleNode->scaleFactor.setValue(float(scale), float(scale), float(scale));
     root->addChild(scaleNode);
-    const SbVec3f local = toSb(position / radius);
+    const SbVec3f local = toSb(position / scale);
     auto makeBall = [&](const QColor& c) {
         auto* ball = new SoSeparator;
         ball->addChild(makeMaterial(c, 0.6f));
@@ -374,7 +379,8 @@ SoSeparator* TaskScene::makeDragHandle(const Vec3& position, double radius, cons
         follow->translation.connectFrom(&dragger->translation);
         ball->addChild(follow);
         auto* small = new SoScale;
-        small->scaleFactor.setValue(0.6f, 0.6f, 0.6f);
+        const float size = float(radius / scale);
+        small->scaleFactor.setValue(size, size, size);
         ball->addChild(small);
         ball->addChild(makeBall(colour));
         root->addChild(ball);
