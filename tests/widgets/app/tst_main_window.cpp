@@ -12,6 +12,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QMenu>
 #include <QMenuBar>
@@ -60,6 +61,8 @@ private slots:
     void cleanup();
     void opensASampleTaskReadyToPlan();
     void sampleMenuListsTheBundledTasks();
+    void newTaskIsReadyToPlan();
+    void recentFilesAndLayoutAreRemembered();
     void editSaveAndReadBackEqual();
     void undoAllRestoresTheOpenedTask();
     void droppingAMeshMakesItTheObject();
@@ -132,6 +135,42 @@ void TestMainWindow::sampleMenuListsTheBundledTasks()
         names << a->text();
     QVERIFY2(names.contains(QStringLiteral("paper_problem1_2d")), qPrintable(names.join(QLatin1Char(','))));
     QVERIFY(names.contains(QStringLiteral("paper_problem3_2d")));
+}
+
+void TestMainWindow::newTaskIsReadyToPlan()
+{
+    QVERIFY(m_window->openFile(kSample, true));
+    m_window->newTask();
+    const Task& task = m_window->document()->task();
+    QCOMPARE(task.name, std::string("untitled"));
+    QVERIFY(m_window->document()->filePath().empty());
+    QVERIFY2(m_window->document()->hand() && m_window->document()->object(),
+             qPrintable(m_window->document()->modelErrors()));
+    QVERIFY(actionNamed(m_window, QStringLiteral("Plan"))->isEnabled());
+    QVERIFY(m_window->windowTitle().startsWith(QStringLiteral("Untitled")));
+}
+
+void TestMainWindow::recentFilesAndLayoutAreRemembered()
+{
+    QVERIFY(m_window->openFile(kSample, true));
+    auto* results = m_window->findChild<QDockWidget*>(QStringLiteral("ResultsDock"));
+    QVERIFY(results && results->isVisible());
+    results->hide();
+    m_window->close(); // writes the settings
+    delete m_window;
+    m_window = new MainWindow;
+    m_window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(m_window));
+    results = m_window->findChild<QDockWidget*>(QStringLiteral("ResultsDock"));
+    QVERIFY(!results->isVisible());
+    results->show();
+    QMenu* recent = nullptr;
+    for (QMenu* menu : m_window->findChildren<QMenu*>())
+        if (QString(menu->title()).remove(QLatin1Char('&')) == QStringLiteral("Recent Files"))
+            recent = menu;
+    QVERIFY(recent);
+    QVERIFY(!recent->actions().isEmpty());
+    QVERIFY(recent->actions().front()->text().endsWith(QStringLiteral("paper_problem1_2d.json")));
 }
 
 void TestMainWindow::editSaveAndReadBackEqual()
