@@ -95,12 +95,12 @@ int palmCollisionVia(const EvaluationSetup& setup, const Pose& X_HO_start, std::
 }
 
 FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO_start, const Vec3& p_O,
-                        const Vec3& n_O)
+                        const Vec3& n_O, int lastVia)
 {
     const Finger& finger = *setup.fingers[static_cast<std::size_t>(slot)];
     const FingerMap& map = *setup.fingerMaps[static_cast<std::size_t>(slot)];
     const fcl::CollisionGeometryd& object = *setup.loaded->object->collisionGeometry();
-    const int nt = setup.viaCount();
+    const int nt = lastVia >= 0 ? std::min(lastVia + 1, setup.viaCount()) : setup.viaCount();
     FingerTrack track;
     track.q.reserve(static_cast<std::size_t>(nt));
     Eigen::VectorXd seed;
@@ -176,6 +176,20 @@ FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO
         track.normalPenalty.push_back(std::exp(setup.lambdaA * (beta - finger.contactAngle - setup.theta)));
     }
     return track;
+}
+
+std::vector<FingerTrack> trackCandidate(const EvaluationSetup& setup, const Pose& X_HO_start,
+                                        const std::vector<GraspContact>& contacts, int palmVia)
+{
+    std::vector<FingerTrack> tracks(contacts.size());
+    // Every finger's start (for the sets of Fig. 5), then each one only up to the earliest failure so far.
+    int last = palmVia >= 0 ? palmVia : setup.viaCount() - 1;
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
+        tracks[i] = trackFinger(setup, static_cast<int>(i), X_HO_start, contacts[i].p_O, contacts[i].n_O, last);
+        if (!tracks[i].ok())
+            last = std::min(last, tracks[i].failedVia);
+    }
+    return tracks;
 }
 
 std::optional<std::string> fingersCollide(const EvaluationSetup& setup, const std::vector<const FingerTrack*>& tracks, int t)

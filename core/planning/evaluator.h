@@ -65,9 +65,15 @@ int palmCollisionVia(const EvaluationSetup& setup, const Pose& X_HO_start, std::
 /// Follows a contact (p_O, n_O in O) with finger slot `slot` from X_HO_start over every via
 /// point: reach (map pre-filter, then exact IK seeded from the map at via 0 and from the
 /// previous via point after), normal feasibility, finger–object collision. Stops at the first
-/// failure, except that the via-0 reach/feasibility flags are always filled.
+/// failure, except that the via-0 reach/feasibility flags are always filled. With lastVia >= 0
+/// the track stops after that via point (a candidate already known to fail there needs no more).
 FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO_start, const Vec3& p_O,
-                        const Vec3& n_O);
+                        const Vec3& n_O, int lastVia = -1);
+
+/// The tracks of one candidate's contacts, each only as far as the candidate can still be valid:
+/// after the earliest failure of any finger (or the palm at palmVia) nothing more is needed.
+std::vector<FingerTrack> trackCandidate(const EvaluationSetup& setup, const Pose& X_HO_start,
+                                        const std::vector<GraspContact>& contacts, int palmVia);
 
 /// The first pair of fingers colliding at via point t, as a readable line, or nothing.
 std::optional<std::string> fingersCollide(const EvaluationSetup& setup, const std::vector<const FingerTrack*>& tracks,

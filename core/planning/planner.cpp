@@ -322,10 +322,9 @@ private:
         const std::size_t n = m_setup.fingers.size();
         std::vector<char> reach(n, 0), feas(n, 0);
         for (std::size_t g = 0; g < m_given.size(); ++g) {
-            std::vector<FingerTrack> tracks(n);
+            const std::vector<FingerTrack> tracks = trackCandidate(m_setup, pose.X_HO, m_given[g], palmVia);
             std::vector<const FingerTrack*> ptrs(n);
             for (std::size_t i = 0; i < n; ++i) {
-                tracks[i] = trackFinger(m_setup, static_cast<int>(i), pose.X_HO, m_given[g][i].p_O, m_given[g][i].n_O);
                 out.ikSolves += tracks[i].ikSolves;
                 reach[i] |= tracks[i].reachableAtStart;
                 feas[i] |= tracks[i].feasibleAtStart;
@@ -347,7 +346,9 @@ private:
                 out.furthest = c;
                 out.hasFurthest = true;
             }
-            out.candidates.push_back(std::move(c));
+            // Problem 1 reports every candidate; otherwise only valid ones can be reported.
+            if (c.valid() || m_loaded.task->problem == 1)
+                out.candidates.push_back(std::move(c));
         }
         classify(pose, palmVia, reach, feas);
         if (out.hasFurthest && pose.validCandidates == 0) {
@@ -396,7 +397,9 @@ private:
                     pose.evaluated = false;
                     return;
                 }
-                FingerTrack t = trackFinger(m_setup, static_cast<int>(i), pose.X_HO, shell.points[k], shell.normals[k]);
+                // Past a palm collision no candidate survives: the start is all the sets need.
+                FingerTrack t = trackFinger(m_setup, static_cast<int>(i), pose.X_HO, shell.points[k], shell.normals[k],
+                                            palmVia >= 0 ? palmVia : -1);
                 out.ikSolves += t.ikSolves;
                 reach[i] |= t.reachableAtStart;
                 feas[i] |= t.feasibleAtStart;
@@ -413,13 +416,13 @@ private:
                 tracks[i].push_back(std::move(t));
             }
         }
-        if (palmVia > 0 && furthestVia < palmVia && palmVia >= 0) {
+        if (palmVia > 0 && furthestVia <= palmVia) {
             furthestVia = palmVia;
             furthestReason = Rejection::PalmCollision;
             furthestDetail = palmDetail;
         }
         for (std::size_t i = 0; i < n; ++i) {
-            if (points[i].empty()) {
+            if (points[i].empty() || palmVia >= 0) {
                 classify(pose, palmVia, reach, feas);
                 pose.rejection = furthestReason;
                 pose.rejectedAtVia = furthestVia;
