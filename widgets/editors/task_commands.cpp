@@ -9,10 +9,10 @@
 namespace dexplan::ui {
 namespace {
 
-QString tr(const char* text)
-{
-    return QCoreApplication::translate("dexplan::ui::TaskCommands", text);
-}
+// The translation context of the commands' texts (shown in the Edit menu and the history).
+class TaskCommands {
+    Q_DECLARE_TR_FUNCTIONS(dexplan::ui::TaskCommands)
+};
 
 // The index-th element of a vector field, for TaskFieldCommand accessors.
 template <class T>
@@ -26,7 +26,7 @@ std::function<T&(Task&)> element(std::vector<T> Task::*member, int index)
 // --- waypoints ---------------------------------------------------------------------------------
 
 AddWaypointCommand::AddWaypointCommand(TaskDocument* document, int index, const Motion& waypoint)
-    : QUndoCommand(tr("Add waypoint")), m_document(document), m_index(index), m_waypoint(waypoint)
+    : QUndoCommand(TaskCommands::tr("Add waypoint")), m_document(document), m_index(index), m_waypoint(waypoint)
 {
 }
 
@@ -47,7 +47,7 @@ void AddWaypointCommand::undo()
 }
 
 RemoveWaypointCommand::RemoveWaypointCommand(TaskDocument* document, int index)
-    : QUndoCommand(tr("Delete waypoint")), m_document(document), m_index(index),
+    : QUndoCommand(TaskCommands::tr("Delete waypoint")), m_document(document), m_index(index),
       m_waypoint(document->task().waypoints.at(std::size_t(index)))
 {
 }
@@ -65,13 +65,13 @@ void RemoveWaypointCommand::undo()
 
 SetWaypointCommand::SetWaypointCommand(TaskDocument* document, int index, const Motion& waypoint)
     : TaskFieldCommand<Motion>(document, TaskPart::Motion, element(&Task::waypoints, index), waypoint,
-                               tr("Move waypoint"))
+                               TaskCommands::tr("Move waypoint"))
 {
 }
 
 SetViaPointsCommand::SetViaPointsCommand(TaskDocument* document, int viaPoints)
     : TaskFieldCommand<int>(document, TaskPart::Motion, [](Task& t) -> int& { return t.viaPoints; },
-                            std::max(2, viaPoints), tr("Change via points"), int(CommandId::ViaPoints))
+                            std::max(2, viaPoints), TaskCommands::tr("Change via points"), int(CommandId::ViaPoints))
 {
 }
 
@@ -83,7 +83,7 @@ Load loadOf(const Task& task)
 }
 
 SetLoadCommand::SetLoadCommand(TaskDocument* document, const Load& load)
-    : QUndoCommand(tr("Change external load")), m_document(document), m_before(loadOf(document->task())), m_after(load)
+    : QUndoCommand(TaskCommands::tr("Change external load")), m_document(document), m_before(loadOf(document->task())), m_after(load)
 {
 }
 
@@ -120,19 +120,19 @@ void SetLoadCommand::apply(const Load& load)
 
 SetProblemCommand::SetProblemCommand(TaskDocument* document, int problem)
     : TaskFieldCommand<int>(document, TaskPart::Problem, [](Task& t) -> int& { return t.problem; },
-                            std::clamp(problem, 1, 3), tr("Change problem"))
+                            std::clamp(problem, 1, 3), TaskCommands::tr("Change problem"))
 {
 }
 
 SetFingersCommand::SetFingersCommand(TaskDocument* document, const std::vector<std::string>& fingers)
     : TaskFieldCommand<std::vector<std::string>>(
           document, TaskPart::Fingers, [](Task& t) -> std::vector<std::string>& { return t.fingers; }, fingers,
-          tr("Change used fingers"))
+          TaskCommands::tr("Change used fingers"))
 {
 }
 
 SetFrictionCommand::SetFrictionCommand(TaskDocument* document, const Friction& friction)
-    : QUndoCommand(tr("Change friction")), m_document(document),
+    : QUndoCommand(TaskCommands::tr("Change friction")), m_document(document),
       m_before{document->task().mu, document->task().coneEdges}, m_after(friction)
 {
 }
@@ -168,12 +168,12 @@ void SetFrictionCommand::apply(const Friction& friction)
 SetForceModelCommand::SetForceModelCommand(TaskDocument* document, ForceModel model)
     : TaskFieldCommand<ForceModel>(document, TaskPart::Parameters,
                                    [](Task& t) -> ForceModel& { return t.forceModel; }, model,
-                                   tr("Change force model"))
+                                   TaskCommands::tr("Change force model"))
 {
 }
 
 SetPenaltyParametersCommand::SetPenaltyParametersCommand(TaskDocument* document, const PenaltyParameters& parameters)
-    : QUndoCommand(tr("Change penalty parameters")), m_document(document),
+    : QUndoCommand(TaskCommands::tr("Change penalty parameters")), m_document(document),
       m_before{document->task().lambdaQ, document->task().lambdaA, document->task().torqueScale}, m_after(parameters)
 {
 }
@@ -208,7 +208,7 @@ void SetPenaltyParametersCommand::apply(const PenaltyParameters& parameters)
 }
 
 SetPlannerSettingsCommand::SetPlannerSettingsCommand(TaskDocument* document, const PlannerSettings& settings)
-    : QUndoCommand(tr("Change planner settings")), m_document(document),
+    : QUndoCommand(TaskCommands::tr("Change planner settings")), m_document(document),
       m_before{document->task().mapResolution, document->task().topK, document->task().collisionTolerance},
       m_after(settings)
 {
@@ -247,12 +247,12 @@ void SetPlannerSettingsCommand::apply(const PlannerSettings& settings)
 
 SetStartRegionCommand::SetStartRegionCommand(TaskDocument* document, const StartRegion& region)
     : TaskFieldCommand<StartRegion>(document, TaskPart::Region, [](Task& t) -> StartRegion& { return t.region; },
-                                    region, tr("Change start region"), int(CommandId::StartRegion))
+                                    region, TaskCommands::tr("Change start region"), int(CommandId::StartRegion))
 {
 }
 
 AddStartPoseCommand::AddStartPoseCommand(TaskDocument* document, const Pose& pose)
-    : QUndoCommand(tr("Add start pose")), m_document(document), m_pose(pose)
+    : QUndoCommand(TaskCommands::tr("Add start pose")), m_document(document), m_pose(pose)
 {
 }
 
@@ -267,7 +267,7 @@ void AddStartPoseCommand::undo()
 }
 
 RemoveStartPoseCommand::RemoveStartPoseCommand(TaskDocument* document, int index)
-    : QUndoCommand(tr("Delete start pose")), m_document(document), m_index(index),
+    : QUndoCommand(TaskCommands::tr("Delete start pose")), m_document(document), m_index(index),
       m_pose(document->task().startPoses.at(std::size_t(index)))
 {
 }
@@ -286,14 +286,14 @@ void RemoveStartPoseCommand::undo()
 
 SetStartPoseCommand::SetStartPoseCommand(TaskDocument* document, int index, const Pose& pose)
     : TaskFieldCommand<Pose>(document, TaskPart::StartPoses, element(&Task::startPoses, index), pose,
-                             tr("Change start pose"))
+                             TaskCommands::tr("Change start pose"))
 {
 }
 
 // --- grasps ------------------------------------------------------------------------------------
 
 AddGraspCommand::AddGraspCommand(TaskDocument* document, const CandidateGrasp& grasp)
-    : QUndoCommand(tr("Add grasp")), m_document(document), m_grasp(grasp)
+    : QUndoCommand(TaskCommands::tr("Add grasp")), m_document(document), m_grasp(grasp)
 {
 }
 
@@ -308,7 +308,7 @@ void AddGraspCommand::undo()
 }
 
 RemoveGraspCommand::RemoveGraspCommand(TaskDocument* document, int index)
-    : QUndoCommand(tr("Delete grasp")), m_document(document), m_index(index),
+    : QUndoCommand(TaskCommands::tr("Delete grasp")), m_document(document), m_index(index),
       m_grasp(document->task().grasps.at(std::size_t(index)))
 {
 }
@@ -326,7 +326,7 @@ void RemoveGraspCommand::undo()
 
 SetGraspCommand::SetGraspCommand(TaskDocument* document, int index, const CandidateGrasp& grasp)
     : TaskFieldCommand<CandidateGrasp>(document, TaskPart::Grasps, element(&Task::grasps, index), grasp,
-                                       tr("Change grasp"))
+                                       TaskCommands::tr("Change grasp"))
 {
 }
 
@@ -343,7 +343,7 @@ CandidateGrasp withContact(const CandidateGrasp& grasp, const CandidateContact& 
 }
 
 SetGraspEnumerationCommand::SetGraspEnumerationCommand(TaskDocument* document, const GraspEnumeration& enumeration)
-    : QUndoCommand(tr("Change grasp enumeration")), m_document(document),
+    : QUndoCommand(TaskCommands::tr("Change grasp enumeration")), m_document(document),
       m_before{document->task().enumerateGrasps, document->task().graspStride}, m_after(enumeration)
 {
 }
@@ -379,7 +379,7 @@ void SetGraspEnumerationCommand::apply(const GraspEnumeration& enumeration)
 // --- task, object, hand ------------------------------------------------------------------------
 
 SetTaskInfoCommand::SetTaskInfoCommand(TaskDocument* document, const TaskInfo& info)
-    : QUndoCommand(tr("Rename task")), m_document(document),
+    : QUndoCommand(TaskCommands::tr("Rename task")), m_document(document),
       m_before{document->task().name, document->task().description}, m_after(info)
 {
 }
@@ -414,7 +414,7 @@ void SetTaskInfoCommand::apply(const TaskInfo& info)
 
 SetObjectCommand::SetObjectCommand(TaskDocument* document, const ObjectSpec& object)
     : TaskFieldCommand<ObjectSpec>(document, TaskPart::Object, [](Task& t) -> ObjectSpec& { return t.object; },
-                                   object, tr("Change object"))
+                                   object, TaskCommands::tr("Change object"))
 {
 }
 
@@ -436,7 +436,7 @@ Expected<HandChoice> handChoiceFor(const std::filesystem::path& profile, const s
 }
 
 SetHandCommand::SetHandCommand(TaskDocument* document, const HandChoice& hand)
-    : QUndoCommand(tr("Change hand")), m_document(document),
+    : QUndoCommand(TaskCommands::tr("Change hand")), m_document(document),
       m_before{document->task().handProfile, document->task().fingers, document->task().declaredPlanar}, m_after(hand)
 {
 }

@@ -84,7 +84,7 @@ void TaskDocument::reloadModels(TaskParts parts)
         m_hand.reset();
         m_handError.clear();
         if (m_task.handProfile.empty()) {
-            m_handError = QCoreApplication::translate("dexplan::ui::TaskDocument", "No hand profile is set.");
+            m_handError = tr("No hand profile is set.");
         } else {
             HandLoadOptions options;
             options.packagePaths = m_task.packagePaths;
