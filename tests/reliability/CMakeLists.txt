@@ -13,3 +13,9 @@ dexplan_add_test(tst_bad_inputs SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_bad_inpu
 target_include_directories(tst_bad_inputs PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(tst_bad_inputs PRIVATE DEXPLAN_CLI="$<TARGET_FILE:dexplan-cli>")
 add_dependencies(tst_bad_inputs dexplan-cli)
+
+dexplan_add_test(tst_faults SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_faults.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli_runner.h
+                 LIBS dexplan_core LABELS reliability threads TIMEOUT 600)
+target_include_directories(tst_faults PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(tst_faults PRIVATE DEXPLAN_CLI="$<TARGET_FILE:dexplan-cli>")
+add_dependencies(tst_faults dexplan-cli)
