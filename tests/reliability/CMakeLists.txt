@@ -19,3 +19,9 @@ dexplan_add_test(tst_faults SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_faults.cpp $
 target_include_directories(tst_faults PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(tst_faults PRIVATE DEXPLAN_CLI="$<TARGET_FILE:dexplan-cli>")
 add_dependencies(tst_faults dexplan-cli)
+
+dexplan_add_test(tst_huge_searches SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_huge_searches.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli_runner.h
+                 LIBS dexplan_core LABELS reliability TIMEOUT 600)
+target_include_directories(tst_huge_searches PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(tst_huge_searches PRIVATE DEXPLAN_CLI="$<TARGET_FILE:dexplan-cli>")
+add_dependencies(tst_huge_searches dexplan-cli)
