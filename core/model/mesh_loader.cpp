@@ -41,6 +41,34 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
         collect(scene, node->mChildren[c], transform, out);
 }
 
+/// Removes faces without indices (they carry no surface) and sets the mesh's primitive types to
+/// those of its faces; an index past the vertices is an error (its message), as assimp's
+/// post-processing would read out of bounds.
+std::string repairFaces(aiMesh& mesh, unsigned meshIndex)
+{
+    unsigned kept = 0, types = 0;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+        const aiFace& face = mesh.mFaces[f];
+        for (unsigned k = 0; k < face.mNumIndices; ++k)
+            if (face.mIndices[k] >= mesh.mNumVertices)
+                return "face " + std::to_string(f) + (meshIndex > 0 ? " of mesh " + std::to_string(meshIndex) : "")
+                    + " refers to vertex " + std::to_string(face.mIndices[k]) + ", but there are "
+                    + std::to_string(mesh.mNumVertices) + " vertices";
+        const unsigned n = face.mNumIndices;
+        if (n == 0)
+            continue;
+        types |= n == 1 ? aiPrimitiveType_POINT : n == 2 ? aiPrimitiveType_LINE : n == 3 ? aiPrimitiveType_TRIANGLE
+                                                                                       : aiPrimitiveType_POLYGON;
+        if (kept != f)
+            mesh.mFaces[kept] = mesh.mFaces[f]; // aiFace copies its indices
+        ++kept;
+    }
+    mesh.mNumFaces = kept; // the array keeps its length; delete[] frees every face
+    // A mesh of bare vertices counts as points, which the post-processing removes.
+    mesh.mPrimitiveTypes = types != 0 ? types : static_cast<unsigned>(aiPrimitiveType_POINT);
+    return {};
+}
+
 /// How many triangles a file holds at least, read without parsing it, so that a huge mesh is
 /// refused before the importer allocates it.
 struct TriangleCount {
@@ -144,8 +172,21 @@ Expected<TriangleMesh> loadMesh(const std::filesystem::path& file, const MeshLoa
     Assimp::Importer importer;
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-    const aiScene* scene = importer.ReadFile(
-        name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+    // Read first, post-process second: Debian's assimp keeps its assertions, and its triangulation
+    // aborts the process on faces without indices or on primitive types that disagree with the
+    // faces (a malformed PLY has both), so the faces are checked and put right in between.
+    const aiScene* scene = importer.ReadFile(name, 0);
+    if (scene) {
+        bool surface = false;
+        for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+            if (const std::string problem = repairFaces(*scene->mMeshes[i], i); !problem.empty())
+                return fail(name, "", "not a readable mesh: " + problem);
+            surface = surface || (scene->mMeshes[i]->mPrimitiveTypes & (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON));
+        }
+        if (!surface)
+            return fail(name, "", "mesh has no triangles");
+        scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+    }
     if (!scene || !scene->mRootNode) {
         const std::string why = importer.GetErrorString();
         // assimp's post-processing drops a file of bare vertices and then says "No meshes remaining".
