@@ -285,6 +285,9 @@ const std::map<std::string, const char*> kResultBugs = {
     {"../../fuzz/regressions/result/grid_index_not_an_array.json",
      "parseResult (core/planning/result_io.cpp) calls get<std::array<int, 3>>() on grid_index unchecked: "
      "the type_error escapes and the CLI dies in std::terminate"},
+    {"../../fuzz/regressions/result/number_overflow.json",
+     "parseResult (core/planning/result_io.cpp) catches json::parse_error only: a number out of range (1e999) throws "
+     "json::out_of_range, which escapes and the CLI dies in std::terminate"},
     {"../../fuzz/regressions/result/reason_count_not_a_number.json",
      "parseResult (core/planning/result_io.cpp) calls get<long long>() on counts.by_reason values unchecked: "
      "the type_error escapes and the CLI dies in std::terminate"},
