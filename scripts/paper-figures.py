@@ -730,8 +730,10 @@ def p3_blocks(r, lam2):
     ]
     if paper:
         lines.append(
-            f"- At the paper's optimum (−0.25, 1.7): P = {paper['best_p']:.3f}, rank {rank} of {len(valid)} valid positions "
-            f"(+{100 * (paper['best_p'] / best['best_p'] - 1):.0f} % over our optimum), best grasp {pc['name'] if pc else '—'}.")
+            f"- At the paper's optimum (−0.25, 1.7), {best['position'][0] + 0.25:.2f} left of and "
+            f"{best['position'][1] - 1.7:.2f} below ours: P = {paper['best_p']:.3f}, rank {rank} of {len(valid)} valid "
+            f"positions (+{100 * (paper['best_p'] / best['best_p'] - 1):.0f} % over our optimum), best grasp "
+            f"{pc['name'] if pc else '—'}" + (" (the same pair)." if pc and pc["name"] == bc["name"] else "."))
     if lam2:
         b2 = lam2["start_poses"][lam2["best_pose"]]
         p2 = find_pose(lam2, -0.25, 1.7)
