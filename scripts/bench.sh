@@ -8,9 +8,9 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 bash scripts/install-deps.sh
-cmake --preset bench >/dev/null
-cmake --build --preset bench -j "$(nproc)" >/dev/null
-cli=build/bench/app/dexplan-cli
+cmake --preset release >/dev/null
+cmake --build --preset release -j "$(nproc)" >/dev/null
+cli=build/release/app/dexplan-cli
 cache=$(mktemp -d)
 out=$(mktemp -d)
 trap 'rm -rf "$cache" "$out"' EXIT
@@ -59,5 +59,5 @@ measure "paper_problem1_2d (fast)" samples/tasks/paper_problem1_2d.json 1
 if [ "${1:-}" != "--quick" ]; then
     echo
     echo "== kernels"
-    build/bench/benchmarks/dexplan-bench-kernels --benchmark_min_time=0.2
+    build/release/benchmarks/dexplan-bench-kernels --benchmark_min_time=0.2
 fi
