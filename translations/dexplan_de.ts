@@ -575,6 +575,10 @@
         <source>Draw the object translucent; clicks reach waypoints and arrows inside it</source>
         <translation>Das Objekt durchscheinend zeichnen; Klicks erreichen Wegpunkte und Pfeile in seinem Inneren</translation>
     </message>
+    <message>
+        <source>Planning stopped</source>
+        <translation>Planung angehalten</translation>
+    </message>
 </context>
 <context>
     <name>dexplan::app::PreferencesDialog</name>

@@ -135,6 +135,7 @@ int main(int argc, char** argv)
     Screenshot shot;
     if (parser.isSet(screenshot)) {
         shot.file = parser.value(screenshot);
+        window.setQuiet(true);
         shot.plan = parser.isSet(plan);
         shot.candidate = parser.isSet(candidate) ? parser.value(candidate).toInt() : -1;
         shot.via = parser.isSet(via) ? parser.value(via).toInt() : 0;

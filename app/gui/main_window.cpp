@@ -20,7 +20,6 @@
 #include <Inventor/nodes/SoSeparator.h>
 
 #include <QAction>
-#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
@@ -31,12 +30,10 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
-#include <QImageWriter>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QPainter>
 #include <QProgressBar>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -51,8 +48,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
+#include <cstdio>
 
 namespace dexplan::app {
 namespace {
@@ -191,8 +187,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(m_job, &ui::PlanningJob::failed, this, [this](const QString& message) {
         m_progress->setVisible(false);
         updateActions();
+        m_discardRunningResult = false;
         statusBar()->showMessage(tr("Planning failed"), 5000);
-        QMessageBox::warning(this, tr("Planning failed"), message);
+        if (m_quiet)
+            std::fprintf(stderr, "dexplan: %s\n", qPrintable(message));
+        else
+            QMessageBox::warning(this, tr("Planning failed"), message);
         emit planningEnded();
     });
 
@@ -692,6 +692,10 @@ void MainWindow::newTask()
             task.startPoses = {makePose(Vec3(0, 1, 0))};
         }
     }
+    if (m_job->isRunning()) {
+        m_discardRunningResult = true;
+        m_job->cancel();
+    }
     setResult(nullptr);
     m_fitPending = true;
     m_document->reset(task);
@@ -712,8 +716,11 @@ void MainWindow::open()
 
 bool MainWindow::openFile(const QString& file, bool quiet)
 {
-    if (m_job->isRunning())
+    if (m_job->isRunning()) {
+        // What the stopped run hands back belongs to the task being closed.
+        m_discardRunningResult = true;
         m_job->cancel();
+    }
     auto task = readTask(file.toStdString());
     if (!task) {
         if (!quiet)
@@ -1184,7 +1191,8 @@ bool MainWindow::startPlanning()
     if (m_job->isRunning())
         return false;
     if (!m_document->hand() || !m_document->object()) {
-        QMessageBox::warning(this, tr("Cannot plan"), m_document->modelErrors());
+        if (!m_quiet)
+            QMessageBox::warning(this, tr("Cannot plan"), m_document->modelErrors());
         return false;
     }
     PlanOptions options;
@@ -1192,6 +1200,7 @@ bool MainWindow::startPlanning()
     m_job->setOptions(options);
     if (!m_job->start(m_document->task()))
         return false;
+    m_discardRunningResult = false;
     m_progress->setValue(0);
     m_progress->setVisible(true);
     updateActions();
@@ -1214,6 +1223,12 @@ void MainWindow::onPlanFinished(std::shared_ptr<const PlanResult> result, bool p
 {
     m_progress->setVisible(false);
     updateActions();
+    if (m_discardRunningResult) {
+        m_discardRunningResult = false;
+        statusBar()->showMessage(tr("Planning stopped"), 3000);
+        emit planningEnded();
+        return;
+    }
     setResult(result);
     if (result) {
         int valid = 0;

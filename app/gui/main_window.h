@@ -5,7 +5,6 @@
 #include "widgets/scene/task_scene.h"
 
 #include <QMainWindow>
-#include <QPointer>
 #include <QString>
 #include <QStringList>
 
@@ -58,6 +57,9 @@ public:
 
     /// The folders searched for bundled samples, existing ones first.
     static QStringList sampleFolders();
+
+    /// Without message boxes (for unattended runs): problems go to the status bar and stderr.
+    void setQuiet(bool quiet) { m_quiet = quiet; }
 
     /// Gives the results dock this height (pixels), the view the rest.
     void setResultsHeight(int pixels);
@@ -185,6 +187,8 @@ private:
     int m_shownCandidate = -1;
     bool m_fitPending = true;
     bool m_layoutPending = false;
+    bool m_discardRunningResult = false;
+    bool m_quiet = false;
     int m_pickGrasp = -1;
     QString m_pickFinger;
     bool m_workspaceLoading = false;
