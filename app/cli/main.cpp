@@ -131,11 +131,14 @@ int info(const std::filesystem::path& file)
     std::cout << fmt::format("friction    μ = {}, {} cone edges, force model {}\n", t.mu, hand.planar() ? 2 : t.coneEdges,
                              forceModelName(t.forceModel));
     const PlanEstimate e = estimatePlan(*loaded, PlanOptions{});
-    std::cout << fmt::format("start poses {}\n", e.startPoses);
+    std::cout << fmt::format("start poses {}\n", t.problem != 1 && t.region.automatic
+                                                      ? std::string("automatic region (from the hand's workspace)")
+                                                      : std::to_string(e.startPoses));
     std::cout << fmt::format("grasps      {}\n", t.enumerateGrasps || t.grasps.empty()
                                                      ? fmt::format("enumerated from the point shell (every {} point)", t.graspStride)
                                                      : fmt::format("{} given", t.grasps.size()));
-    std::cout << fmt::format("estimate    {}\n", e.summary);
+    std::cout << fmt::format("estimate    {}{}\n", e.summary,
+                             t.problem != 1 && t.region.automatic ? " (per start position: the region's size comes with the maps)" : "");
     return kOk;
 }
 

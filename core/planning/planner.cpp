@@ -595,6 +595,14 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
     result.topK = topK;
     std::vector<StartPoseResult> all = sampleStartPoses(loaded, &maps);
     result.totalStartPoses = static_cast<long long>(all.size());
+    if (loaded.task->problem != 1 && loaded.task->region.automatic) {
+        // The automatic region's size is known only now.
+        const PlanEstimate known = estimatePlan(loaded, options, result.totalStartPoses);
+        if (known.bytes > options.memoryLimitBytes
+            || (options.timeLimitSeconds > 0.0 && known.seconds > options.timeLimitSeconds))
+            return fail("", "problem.region", "the automatic region gives a search of about " + known.summary
+                                                  + "; give a box, coarser steps or fewer orientations");
+    }
     if (options.shardCount > 1)
         result.shard = fmt::format("{}/{}", options.shardIndex + 1, options.shardCount);
     std::vector<PoseOutput> outputs;
@@ -680,11 +688,13 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
     return result;
 }
 
-PlanEstimate estimatePlan(const LoadedTask& loaded, const PlanOptions& options)
+PlanEstimate estimatePlan(const LoadedTask& loaded, const PlanOptions& options, long long knownStartPoses)
 {
     PlanEstimate e;
     const Task& task = *loaded.task;
-    if (task.problem == 1) {
+    if (knownStartPoses >= 0) {
+        e.startPoses = knownStartPoses;
+    } else if (task.problem == 1) {
         e.startPoses = static_cast<long long>(task.startPoses.size());
     } else {
         e.startPoses = 1;

@@ -67,6 +67,7 @@ struct PlanEstimate {
     double seconds = 0.0;
     std::string summary;               ///< one readable line
 };
-PlanEstimate estimatePlan(const LoadedTask& loaded, const PlanOptions& options);
+/// An automatic region's box comes from the maps: pass its pose count once known (else it counts as 1).
+PlanEstimate estimatePlan(const LoadedTask& loaded, const PlanOptions& options, long long knownStartPoses = -1);
 
 } // namespace dexplan
