@@ -60,7 +60,7 @@ std::string writeHeatMap(const PlanResult& result, const std::filesystem::path& 
         }
     const int nu = maxI + 1, nv = maxJ + 1;
     const int cell = std::clamp(600 / std::max(nu, nv), 4, 40);
-    const int left = 70, top = 40, bottom = 50, barWidth = 20, right = 110;
+    const int left = 96, top = 40, bottom = 50, barWidth = 20, right = 110;
     const int w = left + nu * cell + right, h = top + nv * cell + bottom;
     RgbImage img(w, h, 0xffffff);
     const char* names = "xyz";
@@ -111,7 +111,7 @@ std::string writeHeatMap(const PlanResult& result, const std::filesystem::path& 
         const std::string s = fmt::format("{:.3g}", vAt(j));
         img.text(left - 6 - RgbImage::textWidth(s), top + (nv - 1 - j) * cell + cell / 2 - 3, s, 0x000000);
     }
-    img.text(8, top + nv * cell / 2 - 7, fmt::format("{}", names[axisV]), 0x000000, 2);
+    img.text(6, top + nv * cell / 2 - 7, fmt::format("{}", names[axisV]), 0x000000, 2);
 
     // Colour bar.
     const int bx = left + nu * cell + 20, by = top, bh = nv * cell;
