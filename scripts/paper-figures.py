@@ -968,7 +968,8 @@ def main():
         speed.append((name, minutes, rt, fast_t))
     blocks["times-notes"] = (
         "The reference evaluator, the paper's algorithms run literally on one thread, already needs "
-        + ", ".join(f"{rt / 60:.1f} min for `{n}`" + (f" ({m} min in the paper)" if m else "") for n, m, rt, _ in speed)
+        + ", ".join((f"{rt / 60:.1f} min" if rt >= 60 else f"{rt:.0f} s") + f" for `{n}`"
+                    + (f" ({m} min in the paper)" if m else "") for n, m, rt, _ in speed)
         + ". The per-finger pruning, Q_g cached per contact combination "
         "(it depends only on the contacts in O) and the second thread give the rest: "
         + ", ".join(f"{rt / ft:.1f}× for `{n}`" for n, _, rt, ft in speed)
