@@ -33,6 +33,8 @@ std::string writeHeatMap(const PlanResult& result, const std::filesystem::path& 
 {
     if (result.poses.empty())
         return "no start poses to draw";
+    if (result.problem == 1)
+        return "problem 1 has a list of start poses, not a region: there is no heat map to draw";
     // Cells keyed by grid index along the two axes.
     struct Cell {
         double u = 0, v = 0;
@@ -61,10 +63,12 @@ std::string writeHeatMap(const PlanResult& result, const std::filesystem::path& 
     const int nu = maxI + 1, nv = maxJ + 1;
     const int cell = std::clamp(600 / std::max(nu, nv), 4, 40);
     const int left = 96, top = 40, bottom = 50, barWidth = 20, right = 110;
-    const int w = left + nu * cell + right, h = top + nv * cell + bottom;
+    const std::string title = fmt::format("MIN P PER START POSITION ({}-{})", "xyz"[axisU], "xyz"[axisV]);
+    const int w = std::max(left + nu * cell + right, left + RgbImage::textWidth(title, 2) + 10);
+    const int h = top + nv * cell + bottom;
     RgbImage img(w, h, 0xffffff);
     const char* names = "xyz";
-    img.text(left, 12, fmt::format("MIN P PER START POSITION ({}-{})", names[axisU], names[axisV]), 0x202020, 2);
+    img.text(left, 12, title, 0x202020, 2);
 
     const std::pair<int, int> bestKey = [&] {
         if (result.bestPose < 0)

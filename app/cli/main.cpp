@@ -226,7 +226,10 @@ int plan(const PlanArgs& a)
         }
     }
     if (!a.heatmap.empty()) {
-        if (const std::string err = cli::writeHeatMap(*result, a.heatmap, a.axisU, a.axisV); !err.empty()) {
+        if (result->problem == 1) {
+            if (!a.quiet)
+                std::cerr << "warning: problem 1 has a list of start poses, not a region: no heat map written\n";
+        } else if (const std::string err = cli::writeHeatMap(*result, a.heatmap, a.axisU, a.axisV); !err.empty()) {
             std::cerr << "dexplan-cli: " << err << '\n';
             return kOutput;
         }

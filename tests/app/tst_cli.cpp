@@ -48,6 +48,7 @@ private slots:
     void usageErrors();
     void infoDescribesTheTask();
     void planProblem1WritesEverything();
+    void heatMapOfAStartRegion();
     void badTaskNamesTheFileAndPlace();
     void shardsMergeToTheSingleRun();
     void threadsGiveIdenticalFiles();
@@ -125,15 +126,26 @@ void TestCli::planProblem1WritesEverything()
     QCOMPARE(lines.size(), 10);
     QVERIFY(lines.first().startsWith("index,x_m,y_m,z_m"));
 
-    QFile p(png);
-    QVERIFY(p.open(QIODevice::ReadOnly));
-    QCOMPARE(p.read(8), QByteArray("\x89PNG\r\n\x1a\n", 8));
+    // Problem 1 has no start region: the heat map is declined with a warning.
+    QVERIFY(!QFile::exists(png));
+    QVERIFY(r.err.contains("no heat map written"));
 
     // A second run reads the maps from the cache.
     QVERIFY(!QDir(m_cache).entryList({"maps-*.bin"}).isEmpty());
     const Run again = cli({"plan", kTasks + "/paper_problem1_2d.json", "-o", out, "--cache", m_cache, "-q"});
     QCOMPARE(again.exitCode, 0);
     QCOMPARE(again.err, QString());
+}
+
+void TestCli::heatMapOfAStartRegion()
+{
+    const QString png = m_dir.filePath("p3.png");
+    const Run r = cli({"plan", kTasks + "/dlr_problem3_sphere.json", "-o", m_dir.filePath("p3.json"), "--heatmap", png,
+                       "--heatmap-axes", "xz", "--cache", m_cache, "-q"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QFile p(png);
+    QVERIFY(p.open(QIODevice::ReadOnly));
+    QCOMPARE(p.read(8), QByteArray("\x89PNG\r\n\x1a\n", 8));
 }
 
 void TestCli::badTaskNamesTheFileAndPlace()
