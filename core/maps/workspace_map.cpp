@@ -575,6 +575,7 @@ Expected<HandMaps> buildHandMaps(const HandModel& hand, std::span<const int> fin
     running = n;
     {
         std::vector<std::jthread> pool;
+        pool.reserve(static_cast<std::size_t>(n));
         for (int t = 0; t < n; ++t)
             pool.emplace_back(work);
         // This thread reports progress while the workers sample.

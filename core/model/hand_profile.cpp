@@ -327,8 +327,8 @@ Expected<HandProfile> parseHandProfile(std::string_view text, const std::filesys
                                       + std::to_string(v->get<long long>())
                                       + (v->get<long long>() > HandProfile::kVersion ? " (a newer format)" : ""));
     }
-    if (r.error())
-        return std::unexpected(*r.error()); // the rest means nothing in an unknown format
+    if (const std::optional<Error>& e = r.error())
+        return std::unexpected(*e); // the rest means nothing in an unknown format
 
     p.name = r.string("name");
     if (!r.error() && p.name.empty())
@@ -379,8 +379,8 @@ Expected<HandProfile> parseHandProfile(std::string_view text, const std::filesys
     }
 
     r.checkUnknown();
-    if (r.error())
-        return std::unexpected(*r.error());
+    if (const std::optional<Error>& e = r.error())
+        return std::unexpected(*e);
     return p;
 }
 

@@ -1203,7 +1203,7 @@ Expected<Task> parseTask(const std::string& json, const fs::path& fileForPaths)
     checkKeys(c, root, "",
               {"format", "version", "name", "description", "hand", "object", "motion", "load", "contact", "penalty",
                "problem", "planner"});
-    if (!c.ok())
+    if (c.error)
         return std::unexpected(*c.error);
     const std::string format = text(c, root, "", "format", true);
     if (c.ok() && format != kFormat)
@@ -1215,7 +1215,7 @@ Expected<Task> parseTask(const std::string& json, const fs::path& fileForPaths)
                               + std::to_string(kVersion));
     t.name = text(c, root, "", "name", false);
     t.description = text(c, root, "", "description", false);
-    if (!c.ok())
+    if (c.error)
         return std::unexpected(*c.error);
 
     // The hand comes first: whether the task is planar decides what the other sections may say.
@@ -1227,7 +1227,7 @@ Expected<Task> parseTask(const std::string& json, const fs::path& fileForPaths)
     readPenalty(c, root, t);
     readProblem(c, root, t);
     readPlanner(c, root, t);
-    if (!c.ok())
+    if (c.error)
         return std::unexpected(*c.error);
     return t;
 }
@@ -1301,6 +1301,7 @@ std::string taskToJson(const Task& t, const fs::path& fileForPaths)
     object.emplace_back("max_points", std::to_string(o.maxPoints));
 
     std::vector<std::string> waypoints;
+    waypoints.reserve(t.waypoints.size());
     for (const Motion& m : t.waypoints)
         waypoints.push_back(inlineObject({{"dp", vecText(m.dp)}, {"drpy_deg", rotationText(m.dR)}}));
     const Fields motion{{"waypoints", blockArray(waypoints, 2)}, {"via_points", std::to_string(t.viaPoints)}};
@@ -1320,6 +1321,7 @@ std::string taskToJson(const Task& t, const fs::path& fileForPaths)
     Fields problem{{"type", std::to_string(t.problem)}};
     if (t.problem == 1) {
         std::vector<std::string> poses;
+        poses.reserve(t.startPoses.size());
         for (const Pose& X : t.startPoses)
             poses.push_back(inlineObject({{"position", vecText(X.translation())}, {"rpy_deg", rotationText(X.linear())}}));
         problem.emplace_back("start_poses", blockArray(poses, 2));
