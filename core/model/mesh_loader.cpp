@@ -69,6 +69,48 @@ std::string repairFaces(aiMesh& mesh, unsigned meshIndex)
     return {};
 }
 
+/// What is wrong with a PLY file's header, empty if nothing: assimp's PLY reader crashes on some
+/// malformed headers (an element without a name, no end_header), so they are refused before it.
+std::string plyHeaderProblem(const std::filesystem::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    std::string line;
+    std::size_t read = 0;
+    for (int number = 1; std::getline(in, line); ++number) {
+        read += line.size() + 1;
+        if (!line.empty() && line.back() == '\r')
+            line.pop_back();
+        std::istringstream words(line);
+        std::string word, name, extra;
+        words >> word;
+        const std::string at = "line " + std::to_string(number) + ": ";
+        if (number == 1) {
+            if (word != "ply")
+                return at + "expected 'ply', found '" + line.substr(0, 40) + "'";
+        } else if (number == 2) {
+            std::string version;
+            if (word != "format" || !(words >> name >> version)
+                || (name != "ascii" && name != "binary_little_endian" && name != "binary_big_endian"))
+                return at + "expected 'format ascii|binary_little_endian|binary_big_endian 1.0', found '"
+                    + line.substr(0, 60) + "'";
+        } else if (word == "end_header") {
+            return {};
+        } else if (word == "element") {
+            long long count = -1;
+            if (!(words >> name >> count) || count < 0 || (words >> extra))
+                return at + "expected 'element NAME COUNT', found '" + line.substr(0, 60) + "'";
+        } else if (word == "property") {
+            if (!(words >> name >> extra))
+                return at + "expected 'property TYPE NAME', found '" + line.substr(0, 60) + "'";
+        } else if (word != "comment" && word != "obj_info" && !word.empty()) {
+            return at + "expected element, property, comment or end_header, found '" + line.substr(0, 60) + "'";
+        }
+        if (read > (1u << 16))
+            break;
+    }
+    return "no end_header in the first 64 KiB";
+}
+
 /// How many triangles a file holds at least, read without parsing it, so that a huge mesh is
 /// refused before the importer allocates it.
 struct TriangleCount {
@@ -164,6 +206,12 @@ Expected<TriangleMesh> loadMesh(const std::filesystem::path& file, const MeshLoa
     if (bytes > options.maxFileBytes)
         return fail(name, "", "mesh file is " + std::to_string(bytes >> 20) + " MiB, more than the limit of "
                                   + std::to_string(options.maxFileBytes >> 20) + " MiB; decimate it first");
+    std::string extension = file.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (extension == ".ply")
+        if (const std::string problem = plyHeaderProblem(file); !problem.empty())
+            return fail(name, "", "not a readable PLY file: " + problem);
     if (const TriangleCount least = trianglesAtLeast(file, bytes); least.count > options.maxTriangles)
         return fail(name, "", "mesh has " + std::string(least.exact ? "" : "at least ") + std::to_string(least.count)
                                   + " triangles, more than the limit of " + std::to_string(options.maxTriangles)
