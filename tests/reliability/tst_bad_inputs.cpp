@@ -142,6 +142,8 @@ const Case kTaskCases[] = {
      "{data}/reliability/objects/nan_vertex.obj: mesh has a vertex that is not a finite number"},
     {"reliability/tasks/mesh_outside_folder.json",
      "/nonexistent/outside.stl: mesh file not found"},
+    {"reliability/tasks/mesh_ply_element_without_name.json",
+     "{data}/reliability/objects/element_without_name.ply: not a readable PLY file: line 7: expected 'element NAME COUNT', found 'element '"},
     {"reliability/tasks/mesh_ply_faces_without_indices.json",
      "{data}/reliability/objects/faces_without_indices.ply: mesh has no triangles of non-zero area"},
     {"reliability/tasks/mesh_ply_index_out_of_range.json",
