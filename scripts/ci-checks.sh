@@ -1,0 +1,136 @@
+#!/usr/bin/env bash
+# The reliability checks CI runs after the test suite (docs/reliability.md):
+#   asan  the debug preset (AddressSanitizer + UBSan) built without the GUI and its tests run
+#         (CI_CHECKS_ASAN_GUI=1: with the GUI and its tests too, which roughly doubles the time)
+#   tsan  a ThreadSanitizer build of the core, running the planning, map and fault tests
+#   fuzz  each fuzz target for a short while from its checked-in corpus
+#   tidy  clang-tidy (bugprone-*, performance-*) on core/
+#   scripts/ci-checks.sh              all four
+#   scripts/ci-checks.sh tsan fuzz    only those
+# Every step runs even when an earlier one failed; the summary at the end says what failed, and
+# the exit status is 1 if anything did. FUZZ_SECONDS sets the time per fuzz target (default 45).
+set -uo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$root"
+export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1
+jobs=$(nproc)
+steps=("$@")
+[ ${#steps[@]} -eq 0 ] && steps=(asan tsan fuzz tidy)
+fuzz_seconds=${FUZZ_SECONDS:-45}
+logs="$root/build/ci-checks"
+mkdir -p "$logs"
+summary=()
+failed=0
+
+note() { printf '\n=== %s\n' "$*"; }
+record() { # step status seconds detail
+    summary+=("$(printf '%-5s %-4s %5ss  %s' "$1" "$2" "$3" "$4")")
+    [ "$2" = PASS ] || failed=1
+}
+
+# The tools these checks need beyond the build's (clang 16: see fuzz/clang-fuzz.cmake).
+need=()
+command -v clang++-16 >/dev/null || need+=(clang-16)
+[ -n "$(find /usr/lib/llvm-16 -name 'libclang_rt.fuzzer-x86_64.a' 2>/dev/null | head -1)" ] || need+=(libclang-rt-16-dev)
+command -v clang-tidy-16 >/dev/null || need+=(clang-tidy-16)
+if [ ${#need[@]} -gt 0 ]; then
+    note "installing ${need[*]}"
+    sudo=""
+    [ "$(id -u)" -ne 0 ] && sudo=sudo
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${need[@]}" >/dev/null \
+        || { $sudo apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq \
+             --no-install-recommends "${need[@]}" >/dev/null; }
+fi
+
+lsan_supp="$root/fuzz/lsan.supp"
+
+ctest_detail() { # log -> "N tests, M failed"
+    local line
+    line=$(grep -E '[0-9]+% tests passed' "$1" | tail -1)
+    echo "${line:-no ctest summary}"
+}
+
+step_asan() {
+    local log="$logs/asan.log"
+    local gui=OFF
+    [ "${CI_CHECKS_ASAN_GUI:-0}" = 1 ] && gui=ON
+    note "asan: debug preset (ASan + UBSan, GUI $gui), build and test suite; log $log"
+    {
+        cmake --preset debug -DDEXPLAN_BUILD_GUI=$gui &&
+        cmake --build --preset debug -j "$jobs" &&
+        ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1 \
+        LSAN_OPTIONS="suppressions=$lsan_supp:print_suppressions=0" \
+        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+            ctest --preset debug -j "$jobs" --timeout 1500
+    } >"$log" 2>&1
+    local rc=$?
+    tail -25 "$log"
+    return $rc
+}
+
+step_tsan() {
+    local log="$logs/tsan.log" dir="$root/build/rel-tsan"
+    note "tsan: ThreadSanitizer build of the core; planning, map and fault tests; log $log"
+    {
+        cmake -S "$root" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDEXPLAN_BUILD_GUI=OFF \
+              -DCMAKE_CXX_FLAGS="-fsanitize=thread -fno-omit-frame-pointer" \
+              -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread &&
+        cmake --build "$dir" -j "$jobs" --target tst_planner tst_workspace_map tst_faults &&
+        TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=4" \
+            ctest --test-dir "$dir" -R '^(tst_planner|tst_workspace_map|tst_faults)$' --output-on-failure --timeout 1500
+    } >"$log" 2>&1
+    local rc=$?
+    tail -15 "$log"
+    return $rc
+}
+
+step_fuzz() {
+    local log="$logs/fuzz.log" dir="$root/build/rel-fuzz"
+    note "fuzz: $fuzz_seconds s per target; log $log"
+    {
+        cmake -S "$root" -B "$dir" -G Ninja --toolchain "$root/fuzz/clang-fuzz.cmake" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+              -DDEXPLAN_BUILD_FUZZERS=ON -DDEXPLAN_BUILD_GUI=OFF -DDEXPLAN_BUILD_TESTS=OFF &&
+        cmake --build "$dir" -j "$jobs" --target fuzz_task fuzz_hand_profile fuzz_urdf fuzz_mesh fuzz_result &&
+        rm -rf "$dir/fuzz-out" &&
+        bash "$root/fuzz/run.sh" "$dir" "$fuzz_seconds"
+    } >"$log" 2>&1
+    local rc=$?
+    grep '^fuzz: ' "$log" || tail -15 "$log"
+    return $rc
+}
+
+step_tidy() {
+    local log="$logs/tidy.log" dir="$root/build/rel-tidy"
+    note "tidy: clang-tidy on core/; log $log"
+    {
+        # A compile database of the project's own (GCC) flags, in the spelling clang 16 reads.
+        cmake -S "$root" -B "$dir/config" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDEXPLAN_BUILD_GUI=OFF \
+              -DDEXPLAN_BUILD_TESTS=OFF >/dev/null &&
+        sed 's/-std=c++23/-std=c++2b/g' "$dir/config/compile_commands.json" >"$dir/compile_commands.json" &&
+        run-clang-tidy-16 -p "$dir" -clang-tidy-binary "$(command -v clang-tidy-16)" -j "$jobs" -quiet \
+            -extra-arg="-include$root/fuzz/clang_cxx23_concepts.h" -extra-arg=-Wno-builtin-macro-redefined \
+            -extra-arg=-Wno-unknown-warning-option "$root/core/.*\\.cpp"
+    } >"$log" 2>&1
+    local rc=$?
+    local findings
+    findings=$(grep -cE '^/.*: (warning|error): ' "$log")
+    grep -E '^/.*: (warning|error): ' "$log" | sed "s|$root/||" | sort -u
+    [ "$rc" -eq 0 ] && [ "$findings" -eq 0 ]
+}
+
+for s in "${steps[@]}"; do
+    start=$(date +%s)
+    case $s in
+        asan) step_asan; rc=$?; detail=$(ctest_detail "$logs/asan.log") ;;
+        tsan) step_tsan; rc=$?; detail=$(ctest_detail "$logs/tsan.log") ;;
+        fuzz) step_fuzz; rc=$?; detail=$(grep -c '^fuzz: .*nothing found' "$logs/fuzz.log" 2>/dev/null)" of 5 targets found nothing" ;;
+        tidy) step_tidy; rc=$?; detail="$(grep -cE '^/.*: (warning|error): ' "$logs/tidy.log" 2>/dev/null) findings" ;;
+        *) echo "ci-checks: unknown step '$s' (asan, tsan, fuzz, tidy)" >&2; exit 2 ;;
+    esac
+    record "$s" "$([ $rc -eq 0 ] && echo PASS || echo FAIL)" "$(( $(date +%s) - start ))" "$detail"
+done
+
+printf '\n=== ci-checks summary\n'
+printf '%s\n' "${summary[@]}"
+[ $failed -eq 0 ] && echo "ci-checks: all passed" || echo "ci-checks: FAILED (logs in $logs)"
+exit $failed
