@@ -7,6 +7,7 @@
 
 #include <QCoreApplication>
 #include <QProcess>
+#include <QProcessEnvironment>
 #include <QTest>
 
 #include <algorithm>
@@ -67,6 +68,11 @@ QString replayInChild(const QString& target, const QString& file)
 {
     QProcess child;
     child.setProcessChannelMode(QProcess::SeparateChannels);
+    // Under AddressSanitizer, the one leak known inside assimp is not the reader's (fuzz/lsan.supp).
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    if (!env.contains("LSAN_OPTIONS"))
+        env.insert("LSAN_OPTIONS", QString::fromStdString("suppressions=" + (kFuzz / "lsan.supp").string()));
+    child.setProcessEnvironment(env);
     child.start(QCoreApplication::applicationFilePath(), {"--replay", target, file});
     if (!child.waitForFinished(kSecondsPerInput * 1000)) {
         child.kill();
