@@ -2,6 +2,7 @@
 
 #include "core/planning/planner_internal.h"
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -286,6 +287,10 @@ std::string resultToJson(const PlanResult& r, bool includeTimings)
     return j.dump(1) + "\n";
 }
 
+namespace {
+Expected<PlanResult> parseResultJson(const json& j, const std::string& fileForErrors);
+}
+
 Expected<PlanResult> parseResult(const std::string& text, const std::string& fileForErrors)
 {
     json j;
@@ -293,7 +298,21 @@ Expected<PlanResult> parseResult(const std::string& text, const std::string& fil
         j = json::parse(text);
     } catch (const json::parse_error& e) {
         return fail(fileForErrors, "", std::string("not valid JSON: ") + e.what());
+    } catch (const json::exception& e) {
+        return fail(fileForErrors, "", std::string("not a usable JSON value: ") + e.what());
     }
+    try {
+        return parseResultJson(j, fileForErrors);
+    } catch (const json::exception& e) {
+        // A value of the wrong type deep inside (the field checks cover the common ones).
+        return fail(fileForErrors, "", std::string("a value has the wrong type: ") + e.what());
+    }
+}
+
+namespace {
+
+Expected<PlanResult> parseResultJson(const json& j, const std::string& fileForErrors)
+{
     Reader in{fileForErrors, {}};
     if (!j.is_object() || !j.contains("format") || j["format"] != kFormat)
         return fail(fileForErrors, "format", std::string("expected \"") + kFormat + "\"");
@@ -425,8 +444,26 @@ Expected<PlanResult> parseResult(const std::string& text, const std::string& fil
             place.erase(0, 1);
         return fail(fileForErrors, place, in.error.substr(colon + 2));
     }
+    // Indices must point into the file's own lists.
+    const auto poseCount = static_cast<int>(r.poses.size()), candidates = static_cast<int>(r.candidates.size());
+    if (r.bestPose < -1 || r.bestPose >= poseCount)
+        return fail(fileForErrors, "best_pose", fmt::format("expected -1 or an index below {}, found {}", poseCount, r.bestPose));
+    for (int i = 0; i < poseCount; ++i) {
+        const int b = r.poses[static_cast<std::size_t>(i)].bestCandidate;
+        if (b < -1 || b >= candidates)
+            return fail(fileForErrors, fmt::format("start_poses[{}].best_candidate", i),
+                        fmt::format("expected -1 or an index below {}, found {}", candidates, b));
+    }
+    for (int i = 0; i < candidates; ++i) {
+        const int p = r.candidates[static_cast<std::size_t>(i)].startPose;
+        if (p < 0 || p >= poseCount)
+            return fail(fileForErrors, fmt::format("candidates[{}].start_pose", i),
+                        fmt::format("expected an index below {}, found {}", poseCount, p));
+    }
     return r;
 }
+
+} // namespace
 
 Expected<PlanResult> readResult(const std::filesystem::path& file)
 {

@@ -280,25 +280,19 @@ const Case kResultCases[] = {
      "{data}/reliability/results/problem_not_an_integer.json: problem: expected an integer"},
 };
 
-// Result files the reader still gets wrong (the fuzzers found them; they live in fuzz/regressions):
-// the row checks only for exit code 2 and one line naming the file, so that it passes unexpectedly,
-// and fails the test, once the bug is fixed: then move it to kResultCases with its message.
+// Result files the fuzzers found (they live in fuzz/regressions, outside the data folder): the
+// message after "dexplan-cli: FILE: ".
 const std::map<std::string, const char*> kResultBugs = {
     {"../../fuzz/regressions/result/grid_index_not_an_array.json",
-     "parseResult (core/planning/result_io.cpp) calls get<std::array<int, 3>>() on grid_index unchecked: "
-     "the type_error escapes and the CLI dies in std::terminate"},
+     "a value has the wrong type: [json.exception.type_error.302] type must be array, but is string"},
     {"../../fuzz/regressions/result/number_overflow.json",
-     "parseResult (core/planning/result_io.cpp) catches json::parse_error only: a number out of range (1e999) throws "
-     "json::out_of_range, which escapes and the CLI dies in std::terminate"},
+     "not a usable JSON value: [json.exception.out_of_range.406] number overflow parsing '1e999'"},
     {"../../fuzz/regressions/result/reason_count_not_a_number.json",
-     "parseResult (core/planning/result_io.cpp) calls get<long long>() on counts.by_reason values unchecked: "
-     "the type_error escapes and the CLI dies in std::terminate"},
+     "a value has the wrong type: [json.exception.type_error.302] type must be number, but is string"},
     {"../../fuzz/regressions/result/candidate_start_pose_out_of_range.json",
-     "parseResult (core/planning/result_io.cpp) accepts a candidate whose start_pose is not an index into "
-     "start_poses; mergeResults then reads out of bounds"},
+     "candidates[0].start_pose: expected an index below 2, found 99"},
     {"../../fuzz/regressions/result/best_candidate_out_of_range.json",
-     "parseResult (core/planning/result_io.cpp) accepts a best_candidate that is not an index into candidates; "
-     "startPosesToCsv and the result models then read out of bounds"},
+     "start_poses[0].best_candidate: expected -1 or an index below 2, found 1000000"},
 };
 
 // Files of the corpus that are valid on purpose (each bad file differs from one of them).
@@ -482,12 +476,8 @@ void TestBadInputs::resultFiles()
     const QString in = QDir::cleanPath(kData + "/" + file);
     const QString out = m_dir.filePath("merged.json");
     const CliRun r = runCli({"merge", "-o", out, in});
-    if (message.isEmpty()) {
-        const bool oneLineNamingTheFile = r.err.startsWith("dexplan-cli: " + in.toUtf8() + ": ") && r.err.count('\n') == 1;
-        QEXPECT_FAIL("", kResultBugs.at(file.toStdString()), Abort);
-        QVERIFY2(r.exitCode == 2 && oneLineNamingTheFile && !QFile::exists(out), qPrintable(describe(r)));
-        return;
-    }
+    if (message.isEmpty())
+        message = "dexplan-cli: " + in.toUtf8() + ": " + QByteArray(kResultBugs.at(file.toStdString())) + "\n";
     QVERIFY2(r.exitCode == 2, qPrintable(describe(r)));
     QCOMPARE(r.err, message);
     QVERIFY(!QFile::exists(out));

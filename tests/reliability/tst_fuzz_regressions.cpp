@@ -29,18 +29,7 @@ constexpr int kBrokenPromise = 3;
 
 /// Inputs that still break a reader, with the bug they show (the row then fails as expected, and
 /// passes unexpectedly, which fails the test, once the bug is fixed: remove the entry then).
-const std::map<std::string, std::string> kKnownBugs = {
-    {"regressions/result/grid_index_not_an_array.json",
-     "parseResult (core/planning/result_io.cpp) lets json::type_error escape from get<std::array<int, 3>>()"},
-    {"regressions/result/number_overflow.json",
-     "parseResult (core/planning/result_io.cpp) catches json::parse_error only: 1e999 throws json::out_of_range"},
-    {"regressions/result/reason_count_not_a_number.json",
-     "parseResult (core/planning/result_io.cpp) lets json::type_error escape from get<long long>() on by_reason"},
-    {"regressions/result/candidate_start_pose_out_of_range.json",
-     "parseResult (core/planning/result_io.cpp) does not check that start_pose indexes start_poses"},
-    {"regressions/result/best_candidate_out_of_range.json",
-     "parseResult (core/planning/result_io.cpp) does not check that best_candidate indexes candidates"},
-};
+const std::map<std::string, std::string> kKnownBugs = {};
 
 std::string readFile(const fs::path& file)
 {
