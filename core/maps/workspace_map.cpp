@@ -318,8 +318,12 @@ bool buildFinger(const Finger& finger, bool planar, const MapSettings& settings,
             best[f] = static_cast<std::int64_t>(s);
         }
     }
-    // Samples: one per touched voxel, nearest its centre.
+    // Samples: one per touched voxel, nearest its centre. The stop is checked in every phase.
+    if (stop.stopRequested())
+        return false;
     for (std::size_t f = 0; f < cells; ++f) {
+        if ((f & 65535) == 0 && stop.stopRequested())
+            return false;
         if (best[f] < 0)
             continue;
         FeasibilitySample sample;
@@ -332,7 +336,9 @@ bool buildFinger(const Finger& finger, bool planar, const MapSettings& settings,
     // Grow the touched voxels by the sampling error (Chebyshev distance `grow`).
     d.marked.assign(cells, 0);
     const int gz = planar ? 0 : grow;
-    for (int z = 0; z < d.dims[2]; ++z)
+    for (int z = 0; z < d.dims[2]; ++z) {
+        if (stop.stopRequested())
+            return false;
         for (int y = 0; y < d.dims[1]; ++y)
             for (int x = 0; x < d.dims[0]; ++x) {
                 if (best[d.flat({x, y, z})] < 0)
@@ -346,6 +352,9 @@ bool buildFinger(const Finger& finger, bool planar, const MapSettings& settings,
                             d.marked[d.flat({X, Y, Z})] = 1;
                         }
             }
+    }
+    if (stop.stopRequested())
+        return false;
     d.markedCount = static_cast<std::size_t>(std::count(d.marked.begin(), d.marked.end(), std::uint8_t(1)));
     d.buildTree();
     return true;
