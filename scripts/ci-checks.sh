@@ -44,6 +44,13 @@ fi
 
 lsan_supp="$root/fuzz/lsan.supp"
 
+# Sanitized tests run 5 to 15 times slower than the TIMEOUT each test declares for the release
+# build: scale the declared timeouts in a build folder's ctest files.
+scale_timeouts() { # build-dir factor
+    find "$1" -name CTestTestfile.cmake -exec \
+        perl -pi -e 's/ TIMEOUT "([0-9.]+)"/" TIMEOUT \"" . int($1 * '"$2"') . "\""/ge' {} +
+}
+
 ctest_detail() { # log -> "N tests, M failed"
     local line
     line=$(grep -E '[0-9]+% tests passed' "$1" | tail -1)
@@ -58,10 +65,11 @@ step_asan() {
     {
         cmake --preset debug -DDEXPLAN_BUILD_GUI=$gui &&
         cmake --build --preset debug -j "$jobs" &&
+        scale_timeouts "$root/build/debug" 8 &&
         ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1 \
         LSAN_OPTIONS="suppressions=$lsan_supp:print_suppressions=0" \
         UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-            ctest --preset debug -j "$jobs" --timeout 1500
+            ctest --preset debug -j "$jobs"
     } >"$log" 2>&1
     local rc=$?
     tail -25 "$log"
@@ -76,8 +84,9 @@ step_tsan() {
               -DCMAKE_CXX_FLAGS="-fsanitize=thread -fno-omit-frame-pointer" \
               -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread &&
         cmake --build "$dir" -j "$jobs" --target tst_planner tst_workspace_map tst_faults &&
+        scale_timeouts "$dir" 8 &&
         TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=4" \
-            ctest --test-dir "$dir" -R '^(tst_planner|tst_workspace_map|tst_faults)$' --output-on-failure --timeout 1500
+            ctest --test-dir "$dir" -R '^(tst_planner|tst_workspace_map|tst_faults)$' --output-on-failure
     } >"$log" 2>&1
     local rc=$?
     tail -15 "$log"
@@ -118,16 +127,26 @@ step_tidy() {
     [ "$rc" -eq 0 ] && [ "$findings" -eq 0 ]
 }
 
-for s in "${steps[@]}"; do
-    start=$(date +%s)
-    case $s in
-        asan) step_asan; rc=$?; detail=$(ctest_detail "$logs/asan.log") ;;
-        tsan) step_tsan; rc=$?; detail=$(ctest_detail "$logs/tsan.log") ;;
-        fuzz) step_fuzz; rc=$?; detail=$(grep -c '^fuzz: .*nothing found' "$logs/fuzz.log" 2>/dev/null)" of 5 targets found nothing" ;;
-        tidy) step_tidy; rc=$?; detail="$(grep -cE '^/.*: (warning|error): ' "$logs/tidy.log" 2>/dev/null) findings" ;;
-        *) echo "ci-checks: unknown step '$s' (asan, tsan, fuzz, tidy)" >&2; exit 2 ;;
+step_detail() { # step -> one line for the summary
+    case $1 in
+        asan) ctest_detail "$logs/asan.log" ;;
+        tsan) ctest_detail "$logs/tsan.log" ;;
+        fuzz) echo "$(grep -c 'nothing found' "$logs/fuzz.log" 2>/dev/null) of 5 targets found nothing" ;;
+        tidy) echo "$(grep -cE '^/.*: (warning|error): ' "$logs/tidy.log" 2>/dev/null) findings" ;;
     esac
-    record "$s" "$([ $rc -eq 0 ] && echo PASS || echo FAIL)" "$(( $(date +%s) - start ))" "$detail"
+}
+
+for s in "${steps[@]}"; do
+    case $s in
+        asan | tsan | fuzz | tidy) ;;
+        *) echo "ci-checks: unknown step $s (asan, tsan, fuzz, tidy)" >&2; exit 2 ;;
+    esac
+    start=$(date +%s)
+    "step_$s"
+    rc=$?
+    status=FAIL
+    [ $rc -eq 0 ] && status=PASS
+    record "$s" "$status" "$(( $(date +%s) - start ))" "$(step_detail "$s")"
 done
 
 printf '\n=== ci-checks summary\n'
