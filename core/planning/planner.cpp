@@ -681,9 +681,15 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
                                   "runners-up");
     const bool keepAll = loaded.task->problem == 1 && !prototype.enumerates();
     detail::finish(setup.viaCount(), candidates, result, topK, keepAll, options.shardCount > 1);
-    for (CandidateResult& c : result.candidates)
-        if (c.valid())
-            detail::recordDetails(setup, result.poses[static_cast<std::size_t>(c.startPose)].X_HO, result.maxQuality, c);
+    // Per-via details of the reported valid candidates (ranked first). A stopped run returns at
+    // once: it details only the top K.
+    int detailed = 0;
+    for (CandidateResult& c : result.candidates) {
+        if (!c.valid() || (result.partial && detailed >= topK))
+            continue;
+        detail::recordDetails(setup, result.poses[static_cast<std::size_t>(c.startPose)].X_HO, result.maxQuality, c);
+        ++detailed;
+    }
     result.elapsedSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return result;
 }
