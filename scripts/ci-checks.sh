@@ -45,7 +45,8 @@ fi
 lsan_supp="$root/fuzz/lsan.supp"
 
 # Sanitized tests run 5 to 15 times slower than the TIMEOUT each test declares for the release
-# build: scale the declared timeouts in a build folder's ctest files.
+# build: scale the declared timeouts in a build folder's ctest files, and QtTest's own limit of
+# 300 s per test function (QTEST_FUNCTION_TIMEOUT, ms) in the sanitizer steps.
 scale_timeouts() { # build-dir factor
     find "$1" -name CTestTestfile.cmake -exec \
         perl -pi -e 's/ TIMEOUT "([0-9.]+)"/" TIMEOUT \"" . int($1 * '"$2"') . "\""/ge' {} +
@@ -66,7 +67,7 @@ step_asan() {
         cmake --preset debug -DDEXPLAN_BUILD_GUI=$gui &&
         cmake --build --preset debug -j "$jobs" &&
         scale_timeouts "$root/build/debug" 8 &&
-        ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1 \
+        QTEST_FUNCTION_TIMEOUT=2400000 ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1 \
         LSAN_OPTIONS="suppressions=$lsan_supp:print_suppressions=0" \
         UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
             ctest --preset debug -j "$jobs"
@@ -85,7 +86,7 @@ step_tsan() {
               -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread &&
         cmake --build "$dir" -j "$jobs" --target tst_planner tst_workspace_map tst_faults &&
         scale_timeouts "$dir" 8 &&
-        TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=4" \
+        QTEST_FUNCTION_TIMEOUT=2400000 TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=4" \
             ctest --test-dir "$dir" -R '^(tst_planner|tst_workspace_map|tst_faults)$' --output-on-failure
     } >"$log" 2>&1
     local rc=$?
