@@ -86,7 +86,7 @@ step_tsan() {
               -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread &&
         cmake --build "$dir" -j "$jobs" --target tst_planner tst_workspace_map tst_faults &&
         scale_timeouts "$dir" 8 &&
-        QTEST_FUNCTION_TIMEOUT=2400000 TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=4" \
+        QTEST_FUNCTION_TIMEOUT=2400000 TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=4:die_after_fork=0" \
             ctest --test-dir "$dir" -R '^(tst_planner|tst_workspace_map|tst_faults)$' --output-on-failure
     } >"$log" 2>&1
     local rc=$?

@@ -21,6 +21,13 @@
 
 namespace reliability {
 
+/// How much slower the sanitizer builds run: time limits are multiplied by it.
+#ifdef DEXPLAN_TEST_SANITIZED
+inline constexpr int kSlowdown = 8;
+#else
+inline constexpr int kSlowdown = 1;
+#endif
+
 struct CliRun {
     int exitCode = -1;
     bool finished = false;   ///< exited by itself within the time limit
@@ -29,9 +36,10 @@ struct CliRun {
     qint64 elapsedMs = 0;
 };
 
-/// dexplan-cli with args, stopped after timeoutMs, with at most memoryMiB of memory.
+/// dexplan-cli with args, stopped after timeoutMs (times kSlowdown), with at most memoryMiB of memory.
 inline CliRun runCli(const QStringList& args, int timeoutMs = 60000, long memoryMiB = 3072)
 {
+    timeoutMs *= kSlowdown;
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
 #ifdef DEXPLAN_TEST_SANITIZED

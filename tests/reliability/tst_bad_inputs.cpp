@@ -456,7 +456,7 @@ void TestBadInputs::hugeMeshes()
     QFile::remove(mesh);
     QVERIFY2(r.exitCode == 2, qPrintable(describe(r)));
     QCOMPARE(r.err, "dexplan-cli: " + QByteArray(message).replace("{tmp}", QDir::cleanPath(m_dir.path()).toUtf8()) + "\n");
-    QVERIFY2(r.elapsedMs < 10000, qPrintable(describe(r)));
+    QVERIFY2(r.elapsedMs < 10000 * reliability::kSlowdown, qPrintable(describe(r)));
 }
 
 void TestBadInputs::resultFiles_data()

@@ -177,7 +177,7 @@ void TestHugeSearches::refusedUpFront()
     QVERIFY2(r.exitCode == exitCode, qPrintable(describe(r)));
     QVERIFY2(expected.match(lastLine(r.err)).hasMatch(), qPrintable(lastLine(r.err)));
     QVERIFY(!QFile::exists(out));
-    QVERIFY2(r.elapsedMs < 20000, qPrintable(describe(r)));
+    QVERIFY2(r.elapsedMs < 20000 * reliability::kSlowdown, qPrintable(describe(r)));
 }
 
 void TestHugeSearches::infoShowsTheEstimate()
