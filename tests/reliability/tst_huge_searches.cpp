@@ -142,9 +142,12 @@ void TestHugeSearches::refusedUpFront_data()
     set(automatic, "problem", "region", "max", QJsonValue::Undefined);
     set(automatic, "problem", "region", "step", QJsonArray{0.00001, 0.00001, 0.05});
     QTest::newRow("automatic region with a 10 µm step")
-        << "automatic" << automatic << QStringList() << 3 << ".*" + QRegularExpression::escape(kShrink) + "$"
-        << "estimatePlan (core/planning/planner.cpp) counts one position per axis for an automatic region, so nothing is "
-           "refused; sampleStartPoses (core/planning/start_poses.cpp) then allocates ~10^11 poses until std::bad_alloc";
+        << "automatic" << automatic << QStringList() << 3
+        << "^dexplan-cli: .*problem\\.region: the automatic region gives a search of about .*; give a box, coarser steps or "
+           "fewer orientations$"
+        << "plan (core/planning/planner.cpp) estimates an automatic region from sampleStartPoses()' result, but "
+           "sampleStartPoses (core/planning/start_poses.cpp) has by then tried to materialise ~10^11 poses and dies in "
+           "std::bad_alloc: the count must come from the derived box before sampling";
 
     QJsonObject voxels = p3;
     set(voxels, "planner", "", "map_resolution", 1e-6);
