@@ -193,9 +193,7 @@ int plan(const PlanArgs& a)
         std::cerr << "\ndexplan-cli: " << maps.error().toString() << '\n';
         return g_stop.stopRequested() ? kStopped : kInput;
     }
-    if (!a.quiet)
-        for (const std::string& w : warnings)
-            std::cerr << "warning: " << w << '\n';
+    // Map warnings travel in the result and are printed once with its summary.
     auto result = dexplan::plan(*loaded, **maps, options, g_stop, progress);
     if (!result) {
         std::cerr << "\ndexplan-cli: " << result.error().toString() << '\n';

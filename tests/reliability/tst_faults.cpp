@@ -509,9 +509,6 @@ void TestFaults::cacheFaultsThroughTheCli()
     QCOMPARE(got->warnings, std::vector<std::string>{expected.toStdString()});
     got->warnings.clear();
     QCOMPARE(QByteArray::fromStdString(resultToJson(*got, false)), m_cacheResult);
-    QEXPECT_FAIL("", "dexplan-cli plan (app/cli/main.cpp) prints each map cache warning twice: after prepareMaps() "
-                     "and again from the result's warnings",
-                 Continue);
     QCOMPARE(warnings.size(), 1);
     if (rebuilt) {
         QCOMPARE(readBytes(file), m_goodCache);
