@@ -1,5 +1,6 @@
 #include "core/kinematics/finger_kinematics.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/SVD>
 
 #include <algorithm>
@@ -163,9 +164,17 @@ IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eige
     int escapes = 0, stalls = 0;
     Eigen::VectorXd bestQ = q;
     double bestErr = err;
+    // Where each escape started: an escape from (nearly) the same configuration as an earlier one
+    // would retrace the same path back to the same point, so it is not tried.
+    std::vector<Eigen::VectorXd> escapedFrom;
+    constexpr double kSameStart = 1e-9; // rad or m, per DOF
     auto escape = [&] {
         if (escapes >= kMaxEscapes)
             return false;
+        for (const Eigen::VectorXd& from : escapedFrom)
+            if ((from - q).cwiseAbs().maxCoeff() < kSameStart)
+                return false;
+        escapedFrom.push_back(q);
         ++escapes;
         bool moved = false;
         for (int i = 0; i < n; ++i) {
@@ -196,7 +205,8 @@ IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eige
         const Vec3 e = target_H - s.center;
         // Active set: DOFs at a limit that the step would push further out are held.
         std::vector<bool> freeDof(static_cast<std::size_t>(n), true);
-        Eigen::VectorXd dq(n), nullStep(n);
+        Eigen::VectorXd dq(n), nullStep(n), gradient(n);
+        double jacobianNorm = 0.0;
         for (int pass = 0; pass <= n; ++pass) {
             Eigen::Matrix<double, 3, Eigen::Dynamic> J = s.Jc;
             Eigen::VectorXd mask = Eigen::VectorXd::Ones(n);
@@ -205,21 +215,29 @@ IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eige
                     J.col(i).setZero();
                     mask[i] = 0;
                 }
-            const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
-            const Eigen::VectorXd& sv = svd.singularValues();
-            dq.setZero();
-            Eigen::MatrixXd N = mask.asDiagonal();
-            const double smax = sv.size() > 0 ? sv[0] : 0.0;
-            for (Eigen::Index k = 0; k < sv.size(); ++k) {
-                const double sk = sv[k];
-                dq += (sk / (sk * sk + mu)) * svd.matrixU().col(k).dot(e) * svd.matrixV().col(k);
-                if (k < task && sk > 1e-9 * std::max(1.0, smax))
-                    N -= svd.matrixV().col(k) * svd.matrixV().col(k).transpose();
-            }
+            gradient = J.transpose() * e;
+            jacobianNorm = J.norm();
             nullStep.setZero();
-            if (useNull)
+            if (useNull) {
+                // dq = Σ_k s_k / (s_k² + μ) (u_k · e) v_k, and the null-space projector from the same SVD.
+                const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+                const Eigen::VectorXd& sv = svd.singularValues();
+                dq.setZero();
+                Eigen::MatrixXd N = mask.asDiagonal();
+                const double smax = sv.size() > 0 ? sv[0] : 0.0;
+                for (Eigen::Index k = 0; k < sv.size(); ++k) {
+                    const double sk = sv[k];
+                    dq += (sk / (sk * sk + mu)) * svd.matrixU().col(k).dot(e) * svd.matrixV().col(k);
+                    if (k < task && sk > 1e-9 * std::max(1.0, smax))
+                        N -= svd.matrixV().col(k) * svd.matrixV().col(k).transpose();
+                }
                 nullStep = N * (mask.asDiagonal() * (kNullGain * (mid - q)));
-            dq += nullStep;
+                dq += nullStep;
+            } else {
+                // The same damped step without the SVD: dq = Jᵀ (J Jᵀ + μ I)⁻¹ e, a 3 × 3 solve.
+                const Eigen::Matrix3d A = J * J.transpose() + mu * Eigen::Matrix3d::Identity();
+                dq = J.transpose() * A.ldlt().solve(e);
+            }
             bool changed = false;
             for (int i = 0; i < n; ++i) {
                 if (!freeDof[static_cast<std::size_t>(i)])
@@ -235,10 +253,13 @@ IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eige
 
         if (err < options.tolerance && (!useNull || nullStep.norm() < kNullDone))
             break;
-        if (dq.norm() < 1e-15) {
+        // Stuck: at the limits, or at a stationary point of the error over the free DOFs (e normal to
+        // what they can move the centre along, to rounding); no damping makes progress from here.
+        constexpr double kStationary = 1e-9;
+        if (dq.norm() < 1e-15 || (err >= options.tolerance && gradient.norm() <= kStationary * jacobianNorm * err)) {
             if (err >= options.tolerance && escape())
                 continue;
-            break; // stuck: at the limits, or at a stationary point of the error
+            break;
         }
 
         const Eigen::VectorXd qTrial = clampTo(q + dq, lo, hi);
