@@ -1,5 +1,7 @@
 #include "core/model/task_io.h"
 
+#include "core/common/json_writer.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -40,30 +42,12 @@ std::string index(const std::string& path, std::size_t i)
     return path + "[" + std::to_string(i) + "]";
 }
 
+/// s as a JSON string literal, for messages: escaped, invalid UTF-8 replaced.
 std::string jsonString(std::string_view s)
 {
-    std::string out = "\"";
-    for (const char ch : s) {
-        const auto c = static_cast<unsigned char>(ch);
-        switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\b': out += "\\b"; break;
-        case '\f': out += "\\f"; break;
-        case '\n': out += "\\n"; break;
-        case '\r': out += "\\r"; break;
-        case '\t': out += "\\t"; break;
-        default:
-            if (c < 0x20) {
-                char buf[8];
-                std::snprintf(buf, sizeof buf, "\\u%04x", c);
-                out += buf;
-            } else {
-                out += ch;
-            }
-        }
-    }
-    return out + "\"";
+    std::string out;
+    JsonWriter::appendString(out, s);
+    return out;
 }
 
 std::string withPrecision(double v, int precision)

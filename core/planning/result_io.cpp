@@ -1,5 +1,6 @@
 #include "core/planning/result_io.h"
 
+#include "core/common/json_writer.h"
 #include "core/planning/planner_internal.h"
 
 #include <fmt/format.h>
@@ -16,41 +17,58 @@ namespace dexplan {
 namespace {
 
 using nlohmann::json;
-using nlohmann::ordered_json;
 
 constexpr const char* kFormat = "dexplan-result";
 constexpr int kVersion = 1;
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
-ordered_json vec(const Vec3& v)
+using Layout = JsonWriter::Layout;
+
+void vec(JsonWriter& w, std::string_view key, const Vec3& v)
 {
-    return ordered_json::array({v.x(), v.y(), v.z()});
+    w.key(key).beginArray(Layout::Inline);
+    w.value(v.x());
+    w.value(v.y());
+    w.value(v.z());
+    w.endArray();
 }
 
-ordered_json vecX(const Eigen::VectorXd& v)
+void vecX(JsonWriter& w, std::string_view key, const Eigen::VectorXd& v)
 {
-    ordered_json a = ordered_json::array();
+    w.key(key).beginArray(Layout::Inline);
     for (Eigen::Index i = 0; i < v.size(); ++i)
-        a.push_back(v[i]);
-    return a;
+        w.value(v[i]);
+    w.endArray();
 }
 
-ordered_json rotation(const Mat3& R)
+void indices(JsonWriter& w, std::string_view key, const std::array<int, 3>& v)
 {
-    ordered_json rows = ordered_json::array();
-    for (int i = 0; i < 3; ++i)
-        rows.push_back(ordered_json::array({R(i, 0), R(i, 1), R(i, 2)}));
-    return rows;
+    w.key(key).beginArray(Layout::Inline);
+    for (const int i : v)
+        w.value(i);
+    w.endArray();
 }
 
-ordered_json parts(const PenaltyParts& p)
+void rotation(JsonWriter& w, std::string_view key, const Mat3& R)
 {
-    return ordered_json{{"q", p.q}, {"a", p.a}, {"fc", p.fc}, {"tau", p.tau}};
+    w.key(key).beginArray(Layout::Inline);
+    for (int i = 0; i < 3; ++i) {
+        w.beginArray(Layout::Inline);
+        for (int k = 0; k < 3; ++k)
+            w.value(R(i, k));
+        w.endArray();
+    }
+    w.endArray();
 }
 
-ordered_json finiteOrNull(double v)
+void parts(JsonWriter& w, std::string_view key, const PenaltyParts& p)
 {
-    return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr);
+    w.key(key).beginObject(Layout::Inline);
+    w.key("q").value(p.q);
+    w.key("a").value(p.a);
+    w.key("fc").value(p.fc);
+    w.key("tau").value(p.tau);
+    w.endObject();
 }
 
 // ---- reading ----
@@ -184,107 +202,134 @@ struct Reader {
 
 std::string resultToJson(const PlanResult& r, bool includeTimings)
 {
-    ordered_json j;
-    j["format"] = kFormat;
-    j["version"] = kVersion;
-    j["problem"] = r.problem;
-    j["partial"] = r.partial;
-    j["planar"] = r.planar;
-    j["shard"] = r.shard;
-    j["total_start_poses"] = r.totalStartPoses;
-    ordered_json fingers = ordered_json::array();
+    // Streamed rather than built as a document: a result of 10⁵ start poses is written in a
+    // fraction of the planning time. One start pose per line, one via point per line.
+    std::string out;
+    out.reserve(512 + r.poses.size() * 400 + r.candidates.size() * (1024 + static_cast<std::size_t>(r.viaPoints) * 600));
+    JsonWriter w(out);
+    w.beginObject();
+    w.key("format").value(kFormat);
+    w.key("version").value(kVersion);
+    w.key("problem").value(r.problem);
+    w.key("partial").value(r.partial);
+    w.key("planar").value(r.planar);
+    w.key("shard").value(r.shard);
+    w.key("total_start_poses").value(r.totalStartPoses);
+    w.key("parameters").beginObject();
+    w.key("mu").value(r.mu);
+    w.key("cone_edges").value(r.coneEdges);
+    w.key("torque_scale").value(r.torqueScale);
+    w.key("lambda_q").value(r.lambdaQ);
+    w.key("lambda_a").value(r.lambdaA);
+    w.key("force_model").value(r.forceModel);
+    w.key("via_points").value(r.viaPoints);
+    w.key("top_k").value(r.topK);
+    w.key("fingers").beginArray(Layout::Inline);
     for (const std::string& f : r.fingers)
-        fingers.push_back(f);
-    j["parameters"] = ordered_json{{"mu", r.mu},
-                                   {"cone_edges", r.coneEdges},
-                                   {"torque_scale", r.torqueScale},
-                                   {"lambda_q", r.lambdaQ},
-                                   {"lambda_a", r.lambdaA},
-                                   {"force_model", r.forceModel},
-                                   {"via_points", r.viaPoints},
-                                   {"top_k", r.topK},
-                                   {"fingers", fingers}};
-    j["max_quality"] = r.maxQuality;
-    j["best_pose"] = r.bestPose;
-    ordered_json rejections;
+        w.value(f);
+    w.endArray();
+    w.endObject();
+    w.key("max_quality").value(r.maxQuality);
+    w.key("best_pose").value(r.bestPose);
+    w.key("counts").beginObject();
+    w.key("evaluations").value(r.evaluations);
+    w.key("ik_solves").value(r.ikSolves);
+    w.key("by_reason").beginObject(Layout::Inline);
     for (int k = 0; k < kRejectionCount; ++k)
-        rejections[rejectionId(static_cast<Rejection>(k))] = r.rejections[static_cast<std::size_t>(k)];
-    j["counts"] = ordered_json{{"evaluations", r.evaluations}, {"ik_solves", r.ikSolves}, {"by_reason", rejections}};
-    if (includeTimings)
-        j["run"] = ordered_json{{"elapsed_s", r.elapsedSeconds},
-                                {"threads", r.threads},
-                                {"quality_evaluations", r.qualityEvaluations}};
-    j["warnings"] = r.warnings;
-
-    ordered_json poses = ordered_json::array();
-    for (const StartPoseResult& p : r.poses) {
-        ordered_json o;
-        o["index"] = p.index;
-        o["position"] = vec(p.position);
-        o["rpy_deg"] = vec(p.rpy * kDeg);
-        o["rotation"] = rotation(p.X_HO.linear());
-        o["grid_index"] = p.gridIndex;
-        o["orientation_index"] = p.orientationIndex;
-        o["evaluated"] = p.evaluated;
-        o["set"] = poseSetId(p.set);
-        o["best_p"] = finiteOrNull(p.bestPenalty);
-        o["best_candidate"] = p.bestCandidate;
-        o["valid_candidates"] = p.validCandidates;
-        o["evaluated_candidates"] = p.evaluatedCandidates;
-        o["rejection"] = rejectionId(p.rejection);
-        o["rejected_at_via"] = p.rejectedAtVia;
-        o["detail"] = p.detail;
-        poses.push_back(std::move(o));
+        w.key(rejectionId(static_cast<Rejection>(k))).value(r.rejections[static_cast<std::size_t>(k)]);
+    w.endObject();
+    w.endObject();
+    if (includeTimings) {
+        w.key("run").beginObject();
+        w.key("elapsed_s").value(r.elapsedSeconds);
+        w.key("threads").value(r.threads);
+        w.key("quality_evaluations").value(r.qualityEvaluations);
+        w.endObject();
     }
-    j["start_poses"] = std::move(poses);
+    w.key("warnings").beginArray();
+    for (const std::string& message : r.warnings)
+        w.value(message);
+    w.endArray();
 
-    ordered_json candidates = ordered_json::array();
+    w.key("start_poses").beginArray();
+    for (const StartPoseResult& p : r.poses) {
+        w.beginObject(Layout::Inline);
+        w.key("index").value(p.index);
+        vec(w, "position", p.position);
+        vec(w, "rpy_deg", p.rpy * kDeg);
+        rotation(w, "rotation", p.X_HO.linear());
+        indices(w, "grid_index", p.gridIndex);
+        indices(w, "orientation_index", p.orientationIndex);
+        w.key("evaluated").value(p.evaluated);
+        w.key("set").value(poseSetId(p.set));
+        w.key("best_p").value(p.bestPenalty); // null when none is valid
+        w.key("best_candidate").value(p.bestCandidate);
+        w.key("valid_candidates").value(p.validCandidates);
+        w.key("evaluated_candidates").value(p.evaluatedCandidates);
+        w.key("rejection").value(rejectionId(p.rejection));
+        w.key("rejected_at_via").value(p.rejectedAtVia);
+        w.key("detail").value(p.detail);
+        w.endObject();
+    }
+    w.endArray();
+
+    w.key("candidates").beginArray();
     int rank = 0;
     for (const CandidateResult& c : r.candidates) {
-        ordered_json o;
-        o["rank"] = c.valid() ? ++rank : 0;
-        o["start_pose"] = c.startPose;
-        o["grasp"] = c.grasp;
-        o["name"] = c.name;
-        o["valid"] = c.valid();
-        o["rejection"] = rejectionId(c.rejection);
-        o["rejected_at_via"] = c.rejectedAtVia;
-        o["detail"] = c.detail;
-        o["quality"] = c.qualityEpsilon;
-        o["p"] = c.valid() ? ordered_json(c.penalty()) : ordered_json(nullptr);
-        o["p_without_fc"] = c.penaltyWithoutFc;
-        o["parts"] = parts(c.parts);
-        ordered_json contacts = ordered_json::array();
-        for (const GraspContact& gc : c.contacts) {
-            const std::size_t slot = static_cast<std::size_t>(&gc - c.contacts.data());
-            contacts.push_back(ordered_json{{"finger", slot < r.fingers.size() ? r.fingers[slot] : std::string()},
-                                            {"finger_index", gc.finger},
-                                            {"shell_index", gc.shellIndex},
-                                            {"point", vec(gc.p_O)},
-                                            {"normal", vec(gc.n_O)}});
+        w.beginObject();
+        w.key("rank").value(c.valid() ? ++rank : 0);
+        w.key("start_pose").value(c.startPose);
+        w.key("grasp").value(c.grasp);
+        w.key("name").value(c.name);
+        w.key("valid").value(c.valid());
+        w.key("rejection").value(rejectionId(c.rejection));
+        w.key("rejected_at_via").value(c.rejectedAtVia);
+        w.key("detail").value(c.detail);
+        w.key("quality").value(c.qualityEpsilon);
+        if (c.valid())
+            w.key("p").value(c.penalty());
+        else
+            w.key("p").null();
+        w.key("p_without_fc").value(c.penaltyWithoutFc);
+        parts(w, "parts", c.parts);
+        w.key("contacts").beginArray();
+        for (std::size_t slot = 0; slot < c.contacts.size(); ++slot) {
+            const GraspContact& gc = c.contacts[slot];
+            w.beginObject(Layout::Inline);
+            w.key("finger").value(slot < r.fingers.size() ? r.fingers[slot] : std::string());
+            w.key("finger_index").value(gc.finger);
+            w.key("shell_index").value(gc.shellIndex);
+            vec(w, "point", gc.p_O);
+            vec(w, "normal", gc.n_O);
+            w.endObject();
         }
-        o["contacts"] = std::move(contacts);
-        ordered_json via = ordered_json::array();
+        w.endArray();
+        w.key("via").beginArray();
         for (const ViaPointResult& v : c.via) {
-            ordered_json vo;
-            vo["position"] = vec(v.X_HO.translation());
-            vo["rotation"] = rotation(v.X_HO.linear());
-            vo["parts"] = parts(v.parts);
-            ordered_json fs = ordered_json::array();
-            for (const FingerState& f : v.fingers)
-                fs.push_back(ordered_json{{"q", vecX(f.q)},
-                                          {"contact", vec(f.contact_H)},
-                                          {"force", vec(f.force_H)},
-                                          {"tau", vecX(f.tau)},
-                                          {"beta", f.beta}});
-            vo["fingers"] = std::move(fs);
-            via.push_back(std::move(vo));
+            w.beginObject(Layout::Inline);
+            vec(w, "position", v.X_HO.translation());
+            rotation(w, "rotation", v.X_HO.linear());
+            parts(w, "parts", v.parts);
+            w.key("fingers").beginArray();
+            for (const FingerState& f : v.fingers) {
+                w.beginObject();
+                vecX(w, "q", f.q);
+                vec(w, "contact", f.contact_H);
+                vec(w, "force", f.force_H);
+                vecX(w, "tau", f.tau);
+                w.key("beta").value(f.beta);
+                w.endObject();
+            }
+            w.endArray();
+            w.endObject();
         }
-        o["via"] = std::move(via);
-        candidates.push_back(std::move(o));
+        w.endArray();
+        w.endObject();
     }
-    j["candidates"] = std::move(candidates);
-    return j.dump(1) + "\n";
+    w.endArray();
+    w.endObject();
+    out += '\n';
+    return out;
 }
 
 namespace {

@@ -1,0 +1,194 @@
+#include "core/common/json_writer.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iterator>
+
+namespace dexplan {
+
+JsonWriter::JsonWriter(std::string& out, int indent)
+    : m_out(out)
+    , m_indent(indent)
+{
+}
+
+void JsonWriter::newline(std::size_t depth)
+{
+    m_out += '\n';
+    m_out.append(depth * static_cast<std::size_t>(m_indent), ' ');
+}
+
+void JsonWriter::beforeValue()
+{
+    if (m_afterKey) {
+        m_afterKey = false;
+        return;
+    }
+    if (m_levels.empty())
+        return;
+    Level& l = m_levels.back();
+    if (l.count++ > 0)
+        m_out += l.layout == Layout::Inline ? ", " : ",";
+    if (l.layout == Layout::Lines)
+        newline(m_levels.size());
+}
+
+JsonWriter& JsonWriter::key(std::string_view k)
+{
+    beforeValue();
+    appendString(m_out, k);
+    m_out += ": ";
+    m_afterKey = true;
+    return *this;
+}
+
+void JsonWriter::beginObject(Layout layout)
+{
+    beforeValue();
+    // Inside an inline container everything stays on the line.
+    if (!m_levels.empty() && m_levels.back().layout == Layout::Inline)
+        layout = Layout::Inline;
+    m_out += '{';
+    m_levels.push_back({false, layout, 0});
+}
+
+void JsonWriter::beginArray(Layout layout)
+{
+    beforeValue();
+    if (!m_levels.empty() && m_levels.back().layout == Layout::Inline)
+        layout = Layout::Inline;
+    m_out += '[';
+    m_levels.push_back({true, layout, 0});
+}
+
+void JsonWriter::close(char bracket)
+{
+    const Level l = m_levels.back();
+    m_levels.pop_back();
+    if (l.layout == Layout::Lines && l.count > 0)
+        newline(m_levels.size());
+    m_out += bracket;
+}
+
+void JsonWriter::endObject()
+{
+    close('}');
+}
+
+void JsonWriter::endArray()
+{
+    close(']');
+}
+
+void JsonWriter::value(double v)
+{
+    beforeValue();
+    appendNumber(m_out, v);
+}
+
+void JsonWriter::value(long long v)
+{
+    beforeValue();
+    fmt::format_to(std::back_inserter(m_out), "{}", v);
+}
+
+void JsonWriter::value(bool v)
+{
+    beforeValue();
+    m_out += v ? "true" : "false";
+}
+
+void JsonWriter::value(std::string_view v)
+{
+    beforeValue();
+    appendString(m_out, v);
+}
+
+void JsonWriter::null()
+{
+    beforeValue();
+    m_out += "null";
+}
+
+void JsonWriter::appendNumber(std::string& out, double d)
+{
+    if (!std::isfinite(d)) {
+        out += "null";
+        return;
+    }
+    const std::size_t start = out.size();
+    fmt::format_to(std::back_inserter(out), "{}", d);
+    // Keep it a floating-point number for readers that distinguish (1.0, not 1).
+    if (out.find_first_of(".eE", start) == std::string::npos)
+        out += ".0";
+}
+
+namespace {
+
+/// Length of the valid UTF-8 sequence starting at s[i], or 0 if it is not one.
+std::size_t utf8Length(std::string_view s, std::size_t i)
+{
+    const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+    const unsigned char c = b(i);
+    std::size_t n = 0;
+    unsigned min = 0;
+    unsigned cp = 0;
+    if (c >= 0xC2 && c <= 0xDF) {
+        n = 2, cp = c & 0x1Fu, min = 0x80;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+        n = 3, cp = c & 0x0Fu, min = 0x800;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+        n = 4, cp = c & 0x07u, min = 0x10000;
+    } else {
+        return 0;
+    }
+    if (i + n > s.size())
+        return 0;
+    for (std::size_t k = 1; k < n; ++k) {
+        if ((b(i + k) & 0xC0u) != 0x80u)
+            return 0;
+        cp = (cp << 6) | (b(i + k) & 0x3Fu);
+    }
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
+        return 0;
+    return n;
+}
+
+} // namespace
+
+void JsonWriter::appendString(std::string& out, std::string_view s)
+{
+    out += '"';
+    for (std::size_t i = 0; i < s.size();) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        if (c >= 0x80) {
+            if (const std::size_t n = utf8Length(s, i)) {
+                out.append(s.substr(i, n));
+                i += n;
+            } else {
+                out += "\xEF\xBF\xBD"; // U+FFFD REPLACEMENT CHARACTER
+                ++i;
+            }
+            continue;
+        }
+        switch (c) {
+        case '"': out += "\\\""; break;
+        case '\\': out += "\\\\"; break;
+        case '\n': out += "\\n"; break;
+        case '\t': out += "\\t"; break;
+        case '\r': out += "\\r"; break;
+        case '\b': out += "\\b"; break;
+        case '\f': out += "\\f"; break;
+        default:
+            if (c < 0x20)
+                fmt::format_to(std::back_inserter(out), "\\u{:04x}", c);
+            else
+                out += static_cast<char>(c);
+        }
+        ++i;
+    }
+    out += '"';
+}
+
+} // namespace dexplan
