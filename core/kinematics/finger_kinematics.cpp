@@ -4,68 +4,138 @@
 #include <Eigen/SVD>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace dexplan {
 
 namespace {
 
-Pose jointMotion(const ChainJoint& j, double v)
+/// X ← X · Rot(axis, v): a rotation about a coordinate axis (the common URDF case) touches two
+/// columns; any other axis goes through Rodrigues' formula.
+void rotateBy(Pose& X, const Vec3& axis, double v)
 {
-    Pose M = Pose::Identity();
-    if (j.type == JointType::Revolute)
-        M.linear() = Eigen::AngleAxisd(v, j.axis).toRotationMatrix();
-    else if (j.type == JointType::Prismatic)
-        M.translation() = v * j.axis;
-    return M;
+    const double c = std::cos(v), s = std::sin(v);
+    auto R = X.linear();
+    auto turn = [&](int i, int k, double sign) { // columns i, k of a rotation by sign·v about i × k
+        const Vec3 ci = R.col(i), ck = R.col(k);
+        R.col(i) = c * ci + sign * s * ck;
+        R.col(k) = c * ck - sign * s * ci;
+    };
+    for (int a = 0; a < 3; ++a) {
+        const int i = (a + 1) % 3, k = (a + 2) % 3;
+        if (axis[i] == 0.0 && axis[k] == 0.0 && std::abs(axis[a]) == 1.0) {
+            turn(i, k, axis[a]);
+            return;
+        }
+    }
+    Mat3 K;
+    K << 0, -axis.z(), axis.y(), axis.z(), 0, -axis.x(), -axis.y(), axis.x(), 0;
+    const Mat3 rot = Mat3::Identity() + s * K + (1.0 - c) * K * K;
+    R = R * rot;
 }
 
-double jointValue(const ChainJoint& j, const Eigen::VectorXd& q)
+/// X ← X · (motion of joint j by value v).
+void moveBy(Pose& X, const ChainJoint& j, double v)
+{
+    if (j.type == JointType::Revolute)
+        rotateBy(X, j.axis, v);
+    else if (j.type == JointType::Prismatic)
+        X.translation() += X.linear() * (v * j.axis);
+}
+
+template <class Q>
+double jointValue(const ChainJoint& j, const Q& q)
 {
     return j.dof < 0 ? 0.0 : j.multiplier * q[j.dof] + j.offset;
 }
 
-/// Walks the chain, calling visit(joint, X_HJ after the joint's motion, world axis) per joint.
-template <class Visit>
-Pose walk(const Finger& finger, const Eigen::VectorXd& q, Visit&& visit)
+/// Walks the chain, calling visit(joint, X_HJ after the joint's motion, world axis, world origin) per joint.
+template <class Q, class Visit>
+Pose walk(const Finger& finger, const Q& q, Visit&& visit)
 {
     Pose X = finger.X_HB;
     for (const ChainJoint& j : finger.chain) {
         X = X * j.X_PJ;
         const Vec3 axis_H = X.linear() * j.axis;
         const Vec3 origin_H = X.translation();
-        X = X * jointMotion(j, jointValue(j, q));
+        moveBy(X, j, jointValue(j, q));
         visit(j, X, axis_H, origin_H);
     }
     return X;
 }
 
-Eigen::VectorXd clampTo(const Eigen::VectorXd& q, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
+/// A driven joint's axis and origin in H, for the Jacobians.
+struct Axis {
+    const ChainJoint* joint;
+    Vec3 axis, origin;
+};
+
+/// The driven joints' axes at q (a few on the stack; a chain longer than that spills to the heap).
+class Axes {
+public:
+    void add(const ChainJoint& j, const Vec3& a, const Vec3& o)
+    {
+        if (m_count < m_local.size())
+            m_local[m_count] = {&j, a, o};
+        else
+            m_more.push_back({&j, a, o});
+        ++m_count;
+    }
+    std::size_t size() const { return m_count; }
+    const Axis& operator[](std::size_t k) const { return k < m_local.size() ? m_local[k] : m_more[k - m_local.size()]; }
+
+private:
+    std::array<Axis, 16> m_local{};
+    std::vector<Axis> m_more;
+    std::size_t m_count = 0;
+};
+
+/// Pose of the tip link at q, the driven joints' axes collected on the way.
+template <class Q>
+Pose walkAxes(const Finger& finger, const Q& q, Axes& axes)
 {
-    return q.cwiseMax(lo).cwiseMin(hi);
+    return walk(finger, q, [&](const ChainJoint& j, const Pose&, const Vec3& a, const Vec3& o) {
+        if (j.dof >= 0)
+            axes.add(j, a, o);
+    });
+}
+
+/// d centre / d q from the axes: revolute joints ω × (c − o), prismatic ones their axis.
+template <class J>
+void centerJacobian(const Axes& axes, const Vec3& center, J& Jc)
+{
+    Jc.setZero();
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+        const Axis& ax = axes[k];
+        const double m = ax.joint->multiplier;
+        if (ax.joint->type == JointType::Revolute)
+            Jc.col(ax.joint->dof) += m * ax.axis.cross(center - ax.origin);
+        else
+            Jc.col(ax.joint->dof) += m * ax.axis;
+    }
 }
 
 /// 2 if every revolute axis is parallel (and prismatic axes perpendicular to it): the fingertip
-/// centre then moves in a plane; else 3.
-int taskDimension(const Finger& finger, const Eigen::VectorXd& q)
+/// centre then moves in a plane; else 3. Rotations about parallel axes keep them parallel, so
+/// this holds at every q if it holds at one.
+int taskDimension(const Axes& axes)
 {
     Vec3 first = Vec3::Zero();
-    bool planar = true;
-    walk(finger, q, [&](const ChainJoint& j, const Pose&, const Vec3& a, const Vec3&) {
-        if (j.type != JointType::Revolute)
-            return;
-        if (first.isZero())
-            first = a;
-        else if (first.cross(a).norm() > 1e-9)
-            planar = false;
-    });
+    for (std::size_t k = 0; k < axes.size(); ++k)
+        if (axes[k].joint->type == JointType::Revolute) {
+            first = axes[k].axis;
+            break;
+        }
     if (first.isZero())
         return 3;
-    walk(finger, q, [&](const ChainJoint& j, const Pose&, const Vec3& a, const Vec3&) {
-        if (j.type == JointType::Prismatic && std::abs(first.dot(a)) > 1e-9)
-            planar = false;
-    });
-    return planar ? 2 : 3;
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+        const Axis& ax = axes[k];
+        if (ax.joint->type == JointType::Revolute ? first.cross(ax.axis).norm() > 1e-9
+                                                  : std::abs(first.dot(ax.axis)) > 1e-9)
+            return 3;
+    }
+    return 2;
 }
 
 } // namespace
@@ -98,57 +168,65 @@ Vec3 fingertipCenter(const Finger& finger, const Eigen::VectorXd& q)
 
 FingertipState fingertip(const Finger& finger, const Eigen::VectorXd& q)
 {
-    struct Axis {
-        const ChainJoint* joint;
-        Vec3 axis, origin;
-    };
-    Axis axes[32];
-    std::vector<Axis> more;
-    std::size_t count = 0;
-    const Pose X = walk(finger, q, [&](const ChainJoint& j, const Pose&, const Vec3& a, const Vec3& o) {
-        if (j.dof < 0)
-            return;
-        if (count < std::size(axes))
-            axes[count] = {&j, a, o};
-        else
-            more.push_back({&j, a, o});
-        ++count;
-    });
+    Axes axes;
+    const Pose X = walkAxes(finger, q, axes);
     FingertipState s;
     s.center = X * finger.tipCenter_L;
     s.padNormal = (X.linear() * finger.padNormal_L).normalized();
-    s.Jc = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, finger.dofCount());
+    s.Jc.resize(3, finger.dofCount());
+    centerJacobian(axes, s.center, s.Jc);
     s.Jw = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, finger.dofCount());
-    for (std::size_t k = 0; k < count; ++k) {
-        const Axis& ax = k < std::size(axes) ? axes[k] : more[k - std::size(axes)];
-        const double m = ax.joint->multiplier;
-        if (ax.joint->type == JointType::Revolute) {
-            s.Jc.col(ax.joint->dof) += m * ax.axis.cross(s.center - ax.origin);
-            s.Jw.col(ax.joint->dof) += m * ax.axis;
-        } else {
-            s.Jc.col(ax.joint->dof) += m * ax.axis;
-        }
-    }
+    for (std::size_t k = 0; k < axes.size(); ++k)
+        if (axes[k].joint->type == JointType::Revolute)
+            s.Jw.col(axes[k].joint->dof) += axes[k].joint->multiplier * axes[k].axis;
     return s;
 }
 
-IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eigen::VectorXd& seed,
-                          const IkOptions& options)
+namespace {
+
+/// The solver, on vectors of at most Max entries (Eigen::Dynamic: any), so that a finger of a
+/// usual size solves without a heap allocation per iteration.
+template <int Max>
+IkResult solveIk(const Finger& finger, const Vec3& target_H, const Eigen::VectorXd& seed, const IkOptions& options)
 {
+    using VecN = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, Max, 1>;
+    using Jac = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, Max>;
     const int n = finger.dofCount();
-    const Eigen::VectorXd lo = finger.lower(), hi = finger.upper();
-    const Eigen::VectorXd mid = 0.5 * (lo + hi);
+    VecN lo(n), hi(n);
+    for (int i = 0; i < n; ++i) {
+        lo[i] = finger.dofs[static_cast<std::size_t>(i)].lower;
+        hi[i] = finger.dofs[static_cast<std::size_t>(i)].upper;
+    }
+    const VecN mid = 0.5 * (lo + hi);
     IkResult result;
     if (seed.size() != n || !seed.allFinite()) {
         result.q = mid;
-        result.error = (target_H - fingertipCenter(finger, mid)).norm();
+        result.error = (target_H - fingertipCenter(finger, result.q)).norm();
         return result;
     }
 
-    Eigen::VectorXd q = clampTo(seed, lo, hi);
-    FingertipState s = fingertip(finger, q);
+    // The fingertip centre and its Jacobian at a configuration.
+    struct State {
+        Vec3 center;
+        Jac Jc;
+    };
+    Axes firstAxes;
+    auto evaluate = [&](const VecN& at, Axes& axes) {
+        State st;
+        st.center = walkAxes(finger, at, axes) * finger.tipCenter_L;
+        st.Jc.resize(3, n);
+        centerJacobian(axes, st.center, st.Jc);
+        return st;
+    };
+    auto stateAt = [&](const VecN& at) {
+        Axes axes;
+        return evaluate(at, axes);
+    };
+
+    VecN q = seed.cwiseMax(lo).cwiseMin(hi);
+    State s = evaluate(q, firstAxes);
     double err = (target_H - s.center).norm();
-    const int task = taskDimension(finger, q);
+    const int task = taskDimension(firstAxes);
     const bool redundant = n > task;
     double mu = options.damping * options.damping;
     constexpr double kNullGain = 0.5;   // fraction of the way to the middle per step, in the null space
@@ -162,19 +240,19 @@ IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eige
     constexpr double kAtLimit = 1e-9;        // rad or m: this close to a limit counts as on it
     constexpr double kEscapeFraction = 0.03; // of the joint range
     int escapes = 0, stalls = 0;
-    Eigen::VectorXd bestQ = q;
+    VecN bestQ = q;
     double bestErr = err;
     // Where each escape started: an escape from (nearly) the same configuration as an earlier one
     // would retrace the same path back to the same point, so it is not tried.
-    std::vector<Eigen::VectorXd> escapedFrom;
+    std::array<VecN, kMaxEscapes> escapedFrom;
     constexpr double kSameStart = 1e-9; // rad or m, per DOF
     auto escape = [&] {
         if (escapes >= kMaxEscapes)
             return false;
-        for (const Eigen::VectorXd& from : escapedFrom)
-            if ((from - q).cwiseAbs().maxCoeff() < kSameStart)
+        for (int k = 0; k < escapes; ++k)
+            if ((escapedFrom[static_cast<std::size_t>(k)] - q).cwiseAbs().maxCoeff() < kSameStart)
                 return false;
-        escapedFrom.push_back(q);
+        escapedFrom[static_cast<std::size_t>(escapes)] = q;
         ++escapes;
         bool moved = false;
         for (int i = 0; i < n; ++i) {
@@ -188,7 +266,7 @@ IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eige
             }
         }
         if (moved) {
-            s = fingertip(finger, q);
+            s = stateAt(q);
             err = (target_H - s.center).norm();
             mu = options.damping * options.damping;
             stalls = 0;
@@ -196,6 +274,8 @@ IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eige
         return moved;
     };
 
+    VecN dq(n), nullStep(n), gradient(n), mask(n), qTrial(n);
+    Jac J(3, n);
     int it = 0;
     for (; it < options.maxIterations; ++it) {
         if (err < bestErr) {
@@ -203,27 +283,23 @@ IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eige
             bestQ = q;
         }
         const Vec3 e = target_H - s.center;
-        // Active set: DOFs at a limit that the step would push further out are held.
-        std::vector<bool> freeDof(static_cast<std::size_t>(n), true);
-        Eigen::VectorXd dq(n), nullStep(n), gradient(n);
+        // Active set: DOFs at a limit that the step would push further out are held (mask 0).
+        mask.setOnes();
         double jacobianNorm = 0.0;
         for (int pass = 0; pass <= n; ++pass) {
-            Eigen::Matrix<double, 3, Eigen::Dynamic> J = s.Jc;
-            Eigen::VectorXd mask = Eigen::VectorXd::Ones(n);
+            J = s.Jc;
             for (int i = 0; i < n; ++i)
-                if (!freeDof[static_cast<std::size_t>(i)]) {
+                if (mask[i] == 0.0)
                     J.col(i).setZero();
-                    mask[i] = 0;
-                }
             gradient = J.transpose() * e;
             jacobianNorm = J.norm();
             nullStep.setZero();
             if (useNull) {
                 // dq = Σ_k s_k / (s_k² + μ) (u_k · e) v_k, and the null-space projector from the same SVD.
-                const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
-                const Eigen::VectorXd& sv = svd.singularValues();
+                const Eigen::JacobiSVD<Jac> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+                const auto& sv = svd.singularValues();
                 dq.setZero();
-                Eigen::MatrixXd N = mask.asDiagonal();
+                Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, Max, Max> N = mask.asDiagonal();
                 const double smax = sv.size() > 0 ? sv[0] : 0.0;
                 for (Eigen::Index k = 0; k < sv.size(); ++k) {
                     const double sk = sv[k];
@@ -235,15 +311,15 @@ IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eige
                 dq += nullStep;
             } else {
                 // The same damped step without the SVD: dq = Jᵀ (J Jᵀ + μ I)⁻¹ e, a 3 × 3 solve.
-                const Eigen::Matrix3d A = J * J.transpose() + mu * Eigen::Matrix3d::Identity();
+                const Mat3 A = J * J.transpose() + mu * Mat3::Identity();
                 dq = J.transpose() * A.ldlt().solve(e);
             }
             bool changed = false;
             for (int i = 0; i < n; ++i) {
-                if (!freeDof[static_cast<std::size_t>(i)])
+                if (mask[i] == 0.0)
                     continue;
                 if ((q[i] <= lo[i] + kAtLimit && dq[i] < 0) || (q[i] >= hi[i] - kAtLimit && dq[i] > 0)) {
-                    freeDof[static_cast<std::size_t>(i)] = false;
+                    mask[i] = 0.0;
                     changed = true;
                 }
             }
@@ -262,13 +338,13 @@ IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eige
             break;
         }
 
-        const Eigen::VectorXd qTrial = clampTo(q + dq, lo, hi);
-        FingertipState trial = fingertip(finger, qTrial);
+        qTrial = (q + dq).cwiseMax(lo).cwiseMin(hi);
+        State trial = stateAt(qTrial);
         const double errTrial = (target_H - trial.center).norm();
         if (errTrial < err || errTrial < options.tolerance) {
             stalls = errTrial > 0.5 * err && errTrial >= options.tolerance ? stalls + 1 : 0;
             q = qTrial;
-            s = std::move(trial);
+            s = trial;
             err = errTrial;
             mu = std::max(mu * 0.25, 1e-16);
             useNull = redundant;
@@ -292,6 +368,18 @@ IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eige
     result.error = bestErr;
     result.converged = bestErr < options.tolerance;
     return result;
+}
+
+// Fingers of up to this many DOFs solve on the stack (real hands have 3 to 5 per finger).
+constexpr int kStackDofs = 8;
+
+} // namespace
+
+IkResult solveFingertipIk(const Finger& finger, const Vec3& target_H, const Eigen::VectorXd& seed,
+                          const IkOptions& options)
+{
+    return finger.dofCount() <= kStackDofs ? solveIk<kStackDofs>(finger, target_H, seed, options)
+                                           : solveIk<Eigen::Dynamic>(finger, target_H, seed, options);
 }
 
 } // namespace dexplan
