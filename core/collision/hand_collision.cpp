@@ -62,13 +62,29 @@ Pose bodyPose(const Body& body, std::span<const Pose> X_HL)
     return X_HL[static_cast<std::size_t>(body.chainIndex)];
 }
 
+/// True when the bounding spheres of the two geometries' local boxes are apart by more than
+/// kSphereMargin: no narrow phase can then find contact. A geometry whose box is not computed
+/// (radius 0) is never ruled out.
+bool spheresApart(const Geometry& a, const Pose& X_HA, const Geometry& b, const Pose& X_HB)
+{
+    constexpr double kSphereMargin = 1e-6; // m, well beyond the narrow phase's tolerance
+    if (!(a.aabb_radius > 0.0) || !(b.aabb_radius > 0.0))
+        return false;
+    const double reach = a.aabb_radius + b.aabb_radius + kSphereMargin;
+    return (X_HA * a.aabb_center - X_HB * b.aabb_center).squaredNorm() > reach * reach;
+}
+
 bool collide(const Part& a, const Pose& X_HA, const Geometry& b, const Pose& X_HB_geom,
              fcl::CollisionResultd* contacts = nullptr, std::size_t maxContacts = 1)
 {
+    const Pose X_HS = X_HA * a.X_LS;
+    // Most pairs are far apart; the sphere test costs a fraction of FCL's narrow phase.
+    if (spheresApart(*a.geometry, X_HS, b, X_HB_geom))
+        return false;
     fcl::CollisionRequestd request(maxContacts, contacts != nullptr);
     fcl::CollisionResultd local;
     fcl::CollisionResultd& result = contacts ? *contacts : local;
-    fcl::collide(a.geometry.get(), X_HA * a.X_LS, &b, X_HB_geom, request, result);
+    fcl::collide(a.geometry.get(), X_HS, &b, X_HB_geom, request, result);
     return result.isCollision();
 }
 
@@ -102,8 +118,10 @@ HandCollisionModel HandCollisionModel::build(const HandModel& hand)
         body.chainIndex = lb.chainIndex;
         body.X_HL_fixed = lb.X_HL_fixed;
         for (const Shape& shape : lb.collision) {
-            if (auto g = makeGeometry(shape))
+            if (auto g = makeGeometry(shape)) {
+                g->computeLocalAABB(); // for the bounding-sphere test
                 body.parts.push_back({std::move(g), shape.X_LS});
+            }
         }
         if (body.parts.empty())
             continue;
