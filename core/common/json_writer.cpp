@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cmath>
 #include <iterator>
 
@@ -90,7 +91,9 @@ void JsonWriter::value(double v)
 void JsonWriter::value(long long v)
 {
     beforeValue();
-    fmt::format_to(std::back_inserter(m_out), "{}", v);
+    char buf[24];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    m_out.append(buf, r.ptr);
 }
 
 void JsonWriter::value(bool v)
@@ -117,10 +120,12 @@ void JsonWriter::appendNumber(std::string& out, double d)
         out += "null";
         return;
     }
-    const std::size_t start = out.size();
-    fmt::format_to(std::back_inserter(out), "{}", d);
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, d); // shortest form that reads back as d
+    const std::string_view text(buf, static_cast<std::size_t>(r.ptr - buf));
+    out += text;
     // Keep it a floating-point number for readers that distinguish (1.0, not 1).
-    if (out.find_first_of(".eE", start) == std::string::npos)
+    if (text.find_first_of(".eE") == std::string_view::npos)
         out += ".0";
 }
 
@@ -160,7 +165,16 @@ std::size_t utf8Length(std::string_view s, std::size_t i)
 void JsonWriter::appendString(std::string& out, std::string_view s)
 {
     out += '"';
-    for (std::size_t i = 0; i < s.size();) {
+    // The plain prefix (printable ASCII without quote or backslash: all keys) goes in one piece.
+    std::size_t plain = 0;
+    while (plain < s.size()) {
+        const auto c = static_cast<unsigned char>(s[plain]);
+        if (c < 0x20 || c >= 0x80 || c == '"' || c == '\\')
+            break;
+        ++plain;
+    }
+    out.append(s.substr(0, plain));
+    for (std::size_t i = plain; i < s.size();) {
         const auto c = static_cast<unsigned char>(s[i]);
         if (c >= 0x80) {
             if (const std::size_t n = utf8Length(s, i)) {
