@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <sstream>
 
 namespace dexplan {
@@ -76,27 +77,58 @@ std::string checkProblem(const ForceProblem& problem)
     return {};
 }
 
-Eigen::VectorXd stackForces(const std::vector<Vec3>& f)
+// Torques, ratios and the equilibrium residual of the forces in solution; the vectors keep
+// their storage from one call to the next.
+template <class GMat, class WVec>
+void completeSolution(const ForceProblem& problem, const GMat& G, const WVec& wrench, ForceSolution& solution)
 {
-    Eigen::VectorXd stacked(3 * static_cast<Eigen::Index>(f.size()));
-    for (std::size_t i = 0; i < f.size(); ++i)
-        stacked.segment<3>(3 * static_cast<Eigen::Index>(i)) = f[i];
-    return stacked;
-}
-
-// Torques, ratios and the equilibrium residual of the forces in solution.
-void completeSolution(const ForceProblem& problem, const Eigen::MatrixXd& G,
-                      const Eigen::VectorXd& wrench, ForceSolution& solution)
-{
-    solution.equilibriumError = (G * stackForces(solution.f) + wrench).norm();
-    solution.tau.clear();
-    solution.ratio.clear();
+    WVec residual = wrench;
+    for (std::size_t i = 0; i < solution.f.size(); ++i)
+        residual.noalias() += G.template middleCols<3>(3 * static_cast<Eigen::Index>(i)) * solution.f[i];
+    solution.equilibriumError = residual.norm();
+    solution.tau.resize(problem.J.size());
+    solution.ratio.resize(problem.tauMax.empty() ? 0 : problem.J.size());
     for (std::size_t i = 0; i < problem.J.size(); ++i) {
-        solution.tau.push_back(problem.J[i].transpose() * solution.f[i]);
+        solution.tau[i].noalias() = problem.J[i].transpose() * solution.f[i];
         if (problem.tauMax.empty())
             continue;
-        const Eigen::VectorXd ratios = solution.tau.back().cwiseAbs().cwiseQuotient(problem.tauMax[i]);
-        solution.ratio.push_back(ratios.size() > 0 ? ratios.maxCoeff() : 0.0);
+        double largest = 0.0;
+        for (Eigen::Index j = 0; j < solution.tau[i].size(); ++j)
+            largest = std::max(largest, std::abs(solution.tau[i][j]) / problem.tauMax[i][j]);
+        solution.ratio[i] = largest;
+    }
+}
+
+/// G of the contacts into an existing matrix (of any storage).
+template <class GMat>
+void fillGraspMatrix(std::span<const Vec3> p, bool planar, GMat& G)
+{
+    const auto count = static_cast<Eigen::Index>(p.size());
+    G.setZero(planar ? 3 : 6, 3 * count);
+    for (Eigen::Index i = 0; i < count; ++i) {
+        const Vec3& pi = p[static_cast<std::size_t>(i)];
+        if (planar) {
+            // τz = px fy − py fx; fz does not enter the plane's wrench.
+            G(0, 3 * i) = 1.0;
+            G(1, 3 * i + 1) = 1.0;
+            G(2, 3 * i) = -pi.y();
+            G(2, 3 * i + 1) = pi.x();
+        } else {
+            G.template block<3, 3>(0, 3 * i).setIdentity();
+            G.template block<3, 3>(3, 3 * i) = skew(pi);
+        }
+    }
+}
+
+template <class WVec>
+void fillExternalWrench(const ForceProblem& problem, WVec& wrench)
+{
+    if (problem.friction.planar) {
+        wrench.resize(3);
+        wrench << problem.forceExt.x(), problem.forceExt.y(), problem.torqueExt.z();
+    } else {
+        wrench.resize(6);
+        wrench << problem.forceExt, problem.torqueExt;
     }
 }
 
@@ -119,41 +151,32 @@ double ForceSolution::maxRatio() const
 
 Eigen::MatrixXd graspMatrix(std::span<const Vec3> p, bool planar)
 {
-    const auto count = static_cast<Eigen::Index>(p.size());
-    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(planar ? 3 : 6, 3 * count);
-    for (Eigen::Index i = 0; i < count; ++i) {
-        const Vec3& pi = p[static_cast<std::size_t>(i)];
-        if (planar) {
-            // τz = px fy − py fx; fz does not enter the plane's wrench.
-            G(0, 3 * i) = 1.0;
-            G(1, 3 * i + 1) = 1.0;
-            G(2, 3 * i) = -pi.y();
-            G(2, 3 * i + 1) = pi.x();
-        } else {
-            G.block<3, 3>(0, 3 * i).setIdentity();
-            G.block<3, 3>(3, 3 * i) = skew(pi);
-        }
-    }
+    Eigen::MatrixXd G;
+    fillGraspMatrix(p, planar, G);
     return G;
 }
 
 Eigen::VectorXd externalWrench(const ForceProblem& problem)
 {
-    if (problem.friction.planar)
-        return Eigen::Vector3d(problem.forceExt.x(), problem.forceExt.y(), problem.torqueExt.z());
-    Eigen::VectorXd wrench(6);
-    wrench << problem.forceExt, problem.torqueExt;
+    Eigen::VectorXd wrench;
+    fillExternalWrench(problem, wrench);
     return wrench;
 }
 
-ForceSolution solveMinNormForces(const ForceProblem& problem)
+namespace {
+
+/// The least-norm forces on matrices of at most MaxColumns columns (Eigen::Dynamic: any), so that
+/// a grasp of a few contacts is solved without touching the heap.
+template <int MaxColumns>
+void minNormForces(const ForceProblem& problem, ForceSolution& solution)
 {
-    ForceSolution solution;
-    solution.failure = checkProblem(problem);
-    if (!solution.failure.empty())
-        return solution;
-    const Eigen::MatrixXd G = graspMatrix(problem.p, problem.friction.planar);
-    const Eigen::VectorXd wrench = externalWrench(problem);
+    using GMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, MaxColumns>;
+    using WVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+    using FVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MaxColumns, 1>;
+    GMat G;
+    fillGraspMatrix(problem.p, problem.friction.planar, G);
+    WVec wrench;
+    fillExternalWrench(problem, wrench);
     // With G of full row rank, G⁺ w = Gᵀ (G Gᵀ)⁻¹ w: a 3 × 3 or 6 × 6 solve, the common case
     // in the planner's inner loop. Ill-conditioned G Gᵀ falls back to the complete orthogonal
     // decomposition, which gives G⁺ also when G is rank-deficient.
@@ -162,18 +185,19 @@ ForceSolution solveMinNormForces(const ForceProblem& problem)
     const Eigen::LDLT<Small> ldlt(A);
     const auto& d = ldlt.vectorD();
     const double dMax = d.cwiseAbs().maxCoeff(), dMin = d.minCoeff();
-    Eigen::VectorXd f;
+    FVec f;
     Eigen::Index rank = G.rows();
     if (ldlt.info() == Eigen::Success && dMin > 1e-12 * std::max(dMax, 1e-300)) {
-        f = -G.transpose() * ldlt.solve(wrench);
+        f.noalias() = -G.transpose() * ldlt.solve(wrench);
     } else {
-        const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(G);
-        f = -cod.solve(wrench);
+        const Eigen::MatrixXd Gd = G;
+        const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(Gd);
+        f = -cod.solve(Eigen::VectorXd(wrench));
         rank = cod.rank();
     }
     solution.f.resize(problem.p.size());
     for (std::size_t i = 0; i < problem.p.size(); ++i)
-        solution.f[i] = f.segment<3>(3 * static_cast<Eigen::Index>(i));
+        solution.f[i] = f.template segment<3>(3 * static_cast<Eigen::Index>(i));
     completeSolution(problem, G, wrench, solution);
     solution.solved = solution.equilibriumError <= equilibriumBound(wrench);
     if (!solution.solved) {
@@ -181,6 +205,34 @@ ForceSolution solveMinNormForces(const ForceProblem& problem)
                                 rank, " of ", G.rows(), "): least-squares residual ",
                                 solution.equilibriumError);
     }
+}
+
+// Grasps of up to this many contacts are solved on the stack.
+constexpr int kStackContacts = 8;
+
+} // namespace
+
+void solveMinNormForces(const ForceProblem& problem, ForceSolution& solution)
+{
+    solution.solved = false;
+    solution.equilibriumError = 0.0;
+    solution.failure = checkProblem(problem);
+    if (!solution.failure.empty()) {
+        solution.f.clear();
+        solution.tau.clear();
+        solution.ratio.clear();
+        return;
+    }
+    if (problem.p.size() <= static_cast<std::size_t>(kStackContacts))
+        minNormForces<3 * kStackContacts>(problem, solution);
+    else
+        minNormForces<Eigen::Dynamic>(problem, solution);
+}
+
+ForceSolution solveMinNormForces(const ForceProblem& problem)
+{
+    ForceSolution solution;
+    solveMinNormForces(problem, solution);
     return solution;
 }
 

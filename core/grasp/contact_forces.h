@@ -52,6 +52,9 @@ Eigen::VectorXd externalWrench(const ForceProblem& problem);
 /// equilibriumError says by how much. Malformed inputs (sizes) are not solved and leave f empty.
 ForceSolution solveMinNormForces(const ForceProblem& problem);
 
+/// The same into solution, whose vectors keep their storage from call to call (for inner loops).
+void solveMinNormForces(const ForceProblem& problem, ForceSolution& solution);
+
 /// f inside the linearised friction cones (f_i = Σ α_il e_il, α ≥ 0), G f = −w_ext, minimising the largest torque
 /// ratio max_ij |τ_ij|/τmax_ij — an LP solved with Clp (quiet: no printing). Not solved when infeasible.
 /// Among distributions with that ratio (within 1e-7 relative) the one with the least Σ_i max_j |τ_ij|/τmax_ij (P_τ)

@@ -17,8 +17,10 @@ namespace dexplan {
 namespace {
 
 // From a seed near the solution (the map's nearest sample, or the previous via point) IK
-// converges in a handful of steps; a target it has not reached in 40 is not reachable.
-const IkOptions kIkOptions{.tolerance = 1e-7, .maxIterations = 40};
+// converges in a handful of steps: over the sample problems 2 and 3 (2·10⁶ converged solves)
+// none needed more than 16, most 2 or 3. A target not reached in 25 is taken as out of reach;
+// solves that fail crawl along a limit or the workspace boundary, and most reach any cap.
+const IkOptions kIkOptions{.tolerance = 1e-7, .maxIterations = 25};
 
 double angleBetween(const Vec3& a, const Vec3& b)
 {
@@ -36,9 +38,11 @@ double jointLimitPenalty(const Finger& finger, const Eigen::VectorXd& q, double 
 }
 
 /// Jacobian of the material point of the tip link at p_H: J = Jc − [p − c]× Jw.
-Eigen::MatrixXd contactJacobian(const FingertipState& tip, const Vec3& p_H)
+/// d p / d q of the contact point p_H on the fingertip, into J (reusing its storage).
+void contactJacobian(const FingertipState& tip, const Vec3& p_H, Eigen::MatrixXd& J)
 {
-    return tip.Jc - skew(p_H - tip.center) * tip.Jw;
+    J = tip.Jc;
+    J.noalias() -= skew(p_H - tip.center) * tip.Jw;
 }
 
 } // namespace
@@ -231,6 +235,7 @@ void evaluateCandidate(const EvaluationSetup& setup, const Pose& X_HO_start, int
     forces.tauMax.resize(n);
     for (std::size_t i = 0; i < n; ++i)
         forces.tauMax[i] = setup.fingers[i]->effort();
+    ForceSolution sol;
 
     for (int t = 0; t < nt; ++t) {
         if (t == palmVia) {
@@ -259,9 +264,12 @@ void evaluateCandidate(const EvaluationSetup& setup, const Pose& X_HO_start, int
             const Vec3 p_H = X_HO * gc.p_O;
             forces.p[i] = p_H - X_HO.translation();
             forces.n[i] = X_HO.linear() * gc.n_O;
-            forces.J[i] = contactJacobian(tracks[i]->tip[static_cast<std::size_t>(t)], p_H);
+            contactJacobian(tracks[i]->tip[static_cast<std::size_t>(t)], p_H, forces.J[i]);
         }
-        const ForceSolution sol = setup.frictionForces ? solveFrictionForces(forces) : solveMinNormForces(forces);
+        if (setup.frictionForces)
+            sol = solveFrictionForces(forces);
+        else
+            solveMinNormForces(forces, sol);
         if (!sol.solved) {
             reject(Rejection::ForceInfeasible, t, sol.failure.empty() ? "no contact forces balance the load" : sol.failure);
             return;
