@@ -166,10 +166,19 @@ Vec3 fingertipCenter(const Finger& finger, const Eigen::VectorXd& q)
     return tipLinkPose(finger, q) * finger.tipCenter_L;
 }
 
-FingertipState fingertip(const Finger& finger, const Eigen::VectorXd& q)
+FingertipState fingertip(const Finger& finger, const Eigen::VectorXd& q, std::vector<Pose>* links)
 {
     Axes axes;
-    const Pose X = walkAxes(finger, q, axes);
+    if (links) {
+        links->clear();
+        links->reserve(finger.chain.size());
+    }
+    const Pose X = walk(finger, q, [&](const ChainJoint& j, const Pose& X_HL, const Vec3& a, const Vec3& o) {
+        if (j.dof >= 0)
+            axes.add(j, a, o);
+        if (links)
+            links->push_back(X_HL);
+    });
     FingertipState s;
     s.center = X * finger.tipCenter_L;
     s.padNormal = (X.linear() * finger.padNormal_L).normalized();

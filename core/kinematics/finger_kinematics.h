@@ -16,8 +16,9 @@ struct FingertipState {
     Eigen::Matrix<double, 3, Eigen::Dynamic> Jw; ///< angular velocity Jacobian of the tip link (3 × dofCount)
 };
 
-/// Fingertip centre, pad normal and Jacobians at DOF values q (dofCount entries, rad or m), in H.
-FingertipState fingertip(const Finger& finger, const Eigen::VectorXd& q);
+/// Fingertip centre, pad normal and Jacobians at DOF values q (dofCount entries, rad or m), in H;
+/// with links, also the link poses of linkPoses() from the same pass along the chain.
+FingertipState fingertip(const Finger& finger, const Eigen::VectorXd& q, std::vector<Pose>* links = nullptr);
 
 /// Fingertip centre only (no Jacobians), in H, m.
 Vec3 fingertipCenter(const Finger& finger, const Eigen::VectorXd& q);

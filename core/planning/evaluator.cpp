@@ -107,6 +107,11 @@ FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO
     const int nt = lastVia >= 0 ? std::min(lastVia + 1, setup.viaCount()) : setup.viaCount();
     FingerTrack track;
     track.q.reserve(static_cast<std::size_t>(nt));
+    track.tip.reserve(static_cast<std::size_t>(nt));
+    track.links.reserve(static_cast<std::size_t>(nt));
+    track.beta.reserve(static_cast<std::size_t>(nt));
+    track.jointPenalty.reserve(static_cast<std::size_t>(nt));
+    track.normalPenalty.reserve(static_cast<std::size_t>(nt));
     Eigen::VectorXd seed;
     auto fail = [&](Rejection r, int t, std::string detail) {
         track.rejection = r;
@@ -152,10 +157,10 @@ FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO
             return track;
         }
         seed = ik.q;
-        const FingertipState tip = fingertip(finger, ik.q);
+        std::vector<Pose> links;
+        FingertipState tip = fingertip(finger, ik.q, &links);
         const double beta = angleBetween(tip.padNormal, n_H);
         const bool feasible = beta <= finger.contactAngle + setup.theta + 1e-12;
-        const std::vector<Pose> links = linkPoses(finger, ik.q);
         const auto hit = setup.collision.fingerVsObject(setup.fingerIndices[static_cast<std::size_t>(slot)], links,
                                                         object, X_HO, tip.center, finger.tipRadius, setup.tolerance);
         if (t == 0) {
@@ -172,11 +177,11 @@ FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO
             fail(Rejection::FingerCollision, t, finger.name + ": link " + *hit + " collides with the object");
             return track;
         }
-        track.q.push_back(ik.q);
-        track.tip.push_back(tip);
-        track.links.push_back(links);
-        track.beta.push_back(beta);
         track.jointPenalty.push_back(jointLimitPenalty(finger, ik.q, setup.lambdaQ));
+        track.q.push_back(std::move(ik.q));
+        track.tip.push_back(std::move(tip));
+        track.links.push_back(std::move(links));
+        track.beta.push_back(beta);
         track.normalPenalty.push_back(std::exp(setup.lambdaA * (beta - finger.contactAngle - setup.theta)));
     }
     return track;
