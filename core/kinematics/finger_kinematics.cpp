@@ -291,6 +291,10 @@ IkResult solveIk(const Finger& finger, const Vec3& target_H, const Eigen::Vector
             bestErr = err;
             bestQ = q;
         }
+        // Converged: a non-redundant finger needs no step to tell (a redundant one still moves
+        // toward the middle of its ranges until the null-space step is small).
+        if (err < options.tolerance && !useNull)
+            break;
         const Vec3 e = target_H - s.center;
         // Active set: DOFs at a limit that the step would push further out are held (mask 0).
         mask.setOnes();
