@@ -568,6 +568,24 @@ void recordDetails(const EvaluationSetup& setup, const Pose& X_HO_start, double 
 Expected<PlanResult> planReference(const LoadedTask& loaded, const HandMaps& maps, const PlanOptions& options,
                                    const StopCondition& stop, const ProgressSink& progress);
 
+namespace {
+
+/// Runs work on this many threads (this one alone for 1) and waits for them.
+template <class Work>
+void runOnThreads(int threads, const Work& work)
+{
+    if (threads <= 1) {
+        work();
+        return;
+    }
+    std::vector<std::jthread> pool;
+    pool.reserve(static_cast<std::size_t>(threads));
+    for (int t = 0; t < threads; ++t)
+        pool.emplace_back(work);
+}
+
+} // namespace
+
 Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const PlanOptions& options,
                           const StopCondition& stop, const ProgressSink& progress)
 {
@@ -628,13 +646,7 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
             throttle.step();
         }
     };
-    if (threads == 1) {
-        work();
-    } else {
-        std::vector<std::jthread> pool;
-        for (int t = 0; t < threads; ++t)
-            pool.emplace_back(work);
-    }
+    runOnThreads(threads, work);
     result.partial = stop.stopRequested();
 
     // Gather in pose order, so the result does not depend on the thread count.
@@ -683,13 +695,26 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
     detail::finish(setup.viaCount(), candidates, result, topK, keepAll, options.shardCount > 1);
     // Per-via details of the reported valid candidates (ranked first). A stopped run returns at
     // once: it details only the top K.
-    int detailed = 0;
+    // Each candidate is detailed on its own, so the threads share them out in any order.
+    std::vector<CandidateResult*> toDetail;
     for (CandidateResult& c : result.candidates) {
-        if (!c.valid() || (result.partial && detailed >= topK))
+        if (!c.valid() || (result.partial && std::ssize(toDetail) >= topK))
             continue;
-        detail::recordDetails(setup, result.poses[static_cast<std::size_t>(c.startPose)].X_HO, result.maxQuality, c);
-        ++detailed;
+        toDetail.push_back(&c);
     }
+    std::atomic<std::size_t> nextDetail{0};
+    auto detailWork = [&]() {
+        const FastPlanner planner(loaded, maps, options, stop);
+        for (;;) {
+            const std::size_t i = nextDetail.fetch_add(1);
+            if (i >= toDetail.size())
+                return;
+            CandidateResult& c = *toDetail[i];
+            detail::recordDetails(planner.setup(), result.poses[static_cast<std::size_t>(c.startPose)].X_HO,
+                                  result.maxQuality, c);
+        }
+    };
+    runOnThreads(std::clamp(threads, 1, std::max<int>(1, static_cast<int>(toDetail.size()))), detailWork);
     result.elapsedSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return result;
 }
