@@ -151,7 +151,17 @@ struct PlanArgs {
 
 int plan(const PlanArgs& a)
 {
+    // Wall time per phase, for -v.
+    using Clock = std::chrono::steady_clock;
+    Clock::time_point mark = Clock::now();
+    auto lap = [&mark] {
+        const Clock::time_point now = Clock::now();
+        const double seconds = std::chrono::duration<double>(now - mark).count();
+        mark = now;
+        return seconds;
+    };
     auto loaded = loadTask(a.task);
+    const double loadSeconds = lap();
     if (!loaded) {
         std::cerr << "dexplan-cli: " << loaded.error().toString() << '\n';
         return kInput;
@@ -188,11 +198,13 @@ int plan(const PlanArgs& a)
         std::cerr << "estimate: " << e.summary << '\n';
     }
     std::vector<std::string> warnings;
+    lap();
     auto maps = prepareMaps(*loaded, options, g_stop, progress, &warnings);
     if (!maps) {
         std::cerr << "\ndexplan-cli: " << maps.error().toString() << '\n';
         return g_stop.stopRequested() ? kStopped : kInput;
     }
+    const double mapSeconds = lap();
     // Map warnings travel in the result and are printed once with its summary.
     auto result = dexplan::plan(*loaded, **maps, options, g_stop, progress);
     if (!result) {
@@ -201,6 +213,7 @@ int plan(const PlanArgs& a)
     }
     for (const std::string& w : warnings)
         result->warnings.push_back(w);
+    const double planSeconds = lap();
 
     {
         const std::string text = resultToJson(*result, !a.noTimings);
@@ -233,6 +246,8 @@ int plan(const PlanArgs& a)
         }
     }
 
+    const double writeSeconds = lap();
+
     int valid = 0;
     for (const StartPoseResult& p : result->poses)
         valid += p.set == PoseSet::XFinal ? 1 : 0;
@@ -249,6 +264,9 @@ int plan(const PlanArgs& a)
                                      b.position.x(), b.position.y(), b.position.z(), rpy.x(), rpy.y(), rpy.z(), c.name,
                                      c.penalty());
         }
+        if (a.verbose)
+            std::cerr << fmt::format("time: loading {:.3f} s, maps {:.3f} s, planning {:.3f} s, writing {:.3f} s\n",
+                                     loadSeconds, mapSeconds, planSeconds, writeSeconds);
         if (a.verbose)
             for (int k = 0; k < kRejectionCount; ++k)
                 if (result->rejections[static_cast<std::size_t>(k)])

@@ -108,6 +108,12 @@ void JsonWriter::value(std::string_view v)
     appendString(m_out, v);
 }
 
+void JsonWriter::rawValue(std::string_view json)
+{
+    beforeValue();
+    m_out += json;
+}
+
 void JsonWriter::null()
 {
     beforeValue();

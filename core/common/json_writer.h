@@ -31,6 +31,9 @@ public:
     void value(const char* v) { value(std::string_view(v)); }
     void value(const std::string& v) { value(std::string_view(v)); }
     void null();
+    /// A value rendered elsewhere (one complete JSON value, e.g. by another JsonWriter on its own
+    /// string), placed like any other value.
+    void rawValue(std::string_view json);
 
     /// Writes s as a JSON string literal to out (quotes included).
     static void appendString(std::string& out, std::string_view s);

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string_view>
+#include <thread>
 #include <unistd.h>
 
 namespace dexplan {
@@ -200,6 +202,69 @@ struct Reader {
 
 } // namespace
 
+namespace {
+
+/// One start pose, on one line.
+void writePose(JsonWriter& w, const StartPoseResult& p)
+{
+    w.beginObject(Layout::Inline);
+    w.key("index").value(p.index);
+    vec(w, "position", p.position);
+    vec(w, "rpy_deg", p.rpy * kDeg);
+    rotation(w, "rotation", p.X_HO.linear());
+    indices(w, "grid_index", p.gridIndex);
+    indices(w, "orientation_index", p.orientationIndex);
+    w.key("evaluated").value(p.evaluated);
+    w.key("set").value(poseSetId(p.set));
+    w.key("best_p").value(p.bestPenalty); // null when none is valid
+    w.key("best_candidate").value(p.bestCandidate);
+    w.key("valid_candidates").value(p.validCandidates);
+    w.key("evaluated_candidates").value(p.evaluatedCandidates);
+    w.key("rejection").value(rejectionId(p.rejection));
+    w.key("rejected_at_via").value(p.rejectedAtVia);
+    w.key("detail").value(p.detail);
+    w.endObject();
+}
+
+/// The start poses rendered on a few threads (the bulk of a large result), each into its own
+/// string; views[k] is pose k's text. The output does not depend on the thread count.
+std::vector<std::string_view> renderPoses(const std::vector<StartPoseResult>& poses, std::vector<std::string>& texts)
+{
+    constexpr std::size_t kPerThreadMin = 20000;
+    const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t parts = std::clamp<std::size_t>(poses.size() / kPerThreadMin, 1, std::min<std::size_t>(cores, 8));
+    texts.assign(parts, std::string());
+    std::vector<std::vector<std::size_t>> ends(parts);
+    auto render = [&](std::size_t part) {
+        const std::size_t from = poses.size() * part / parts, to = poses.size() * (part + 1) / parts;
+        std::string& text = texts[part];
+        text.reserve((to - from) * 700);
+        for (std::size_t k = from; k < to; ++k) {
+            JsonWriter w(text);
+            writePose(w, poses[k]);
+            ends[part].push_back(text.size());
+        }
+    };
+    {
+        std::vector<std::jthread> pool;
+        for (std::size_t part = 1; part < parts; ++part)
+            pool.emplace_back(render, part);
+        render(0);
+    }
+    std::vector<std::string_view> views;
+    views.reserve(poses.size());
+    for (std::size_t part = 0; part < parts; ++part) {
+        std::size_t begin = 0;
+        for (const std::size_t end : ends[part]) {
+            views.emplace_back(texts[part].data() + begin, end - begin);
+            begin = end;
+        }
+    }
+    return views;
+}
+
+} // namespace
+
 std::string resultToJson(const PlanResult& r, bool includeTimings)
 {
     // Streamed rather than built as a document: a result of 10⁵ start poses is written in a
@@ -252,24 +317,10 @@ std::string resultToJson(const PlanResult& r, bool includeTimings)
     w.endArray();
 
     w.key("start_poses").beginArray();
-    for (const StartPoseResult& p : r.poses) {
-        w.beginObject(Layout::Inline);
-        w.key("index").value(p.index);
-        vec(w, "position", p.position);
-        vec(w, "rpy_deg", p.rpy * kDeg);
-        rotation(w, "rotation", p.X_HO.linear());
-        indices(w, "grid_index", p.gridIndex);
-        indices(w, "orientation_index", p.orientationIndex);
-        w.key("evaluated").value(p.evaluated);
-        w.key("set").value(poseSetId(p.set));
-        w.key("best_p").value(p.bestPenalty); // null when none is valid
-        w.key("best_candidate").value(p.bestCandidate);
-        w.key("valid_candidates").value(p.validCandidates);
-        w.key("evaluated_candidates").value(p.evaluatedCandidates);
-        w.key("rejection").value(rejectionId(p.rejection));
-        w.key("rejected_at_via").value(p.rejectedAtVia);
-        w.key("detail").value(p.detail);
-        w.endObject();
+    {
+        std::vector<std::string> texts;
+        for (const std::string_view pose : renderPoses(r.poses, texts))
+            w.rawValue(pose);
     }
     w.endArray();
 
