@@ -9,6 +9,7 @@
 #include "core/planning/planner.h"
 #include "core/planning/result_io.h"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <unistd.h>
@@ -363,6 +364,11 @@ int main(int argc, char** argv)
     }
     if (verb == "--version") {
         std::cout << "dexplan-cli " DEXPLAN_VERSION "\n";
+        return kOk;
+    }
+    // "dexplan-cli plan --help" and the like: the usage, as for --help alone.
+    if (std::ranges::any_of(args, [](const std::string& s) { return s == "--help" || s == "-h"; })) {
+        std::cout << kUsageText;
         return kOk;
     }
     std::signal(SIGINT, onSignal);

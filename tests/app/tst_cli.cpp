@@ -46,6 +46,8 @@ private slots:
     void initTestCase();
     void usageErrors_data();
     void usageErrors();
+    void helpAfterACommand_data();
+    void helpAfterACommand();
     void infoDescribesTheTask();
     void planProblem1WritesEverything();
     void heatMapOfAStartRegion();
@@ -86,6 +88,25 @@ void TestCli::usageErrors()
     QCOMPARE(r.exitCode, 1);
     QVERIFY2(r.err.contains(message), qPrintable(r.err));
     QVERIFY(r.err.contains("usage:"));
+}
+
+void TestCli::helpAfterACommand_data()
+{
+    QTest::addColumn<QStringList>("args");
+    QTest::newRow("alone") << QStringList{"--help"};
+    QTest::newRow("plan") << QStringList{"plan", "--help"};
+    QTest::newRow("plan with a task") << QStringList{"plan", "t.json", "-h"};
+    QTest::newRow("maps") << QStringList{"maps", "--help"};
+    QTest::newRow("merge") << QStringList{"merge", "-o", "r.json", "--help"};
+}
+
+void TestCli::helpAfterACommand()
+{
+    QFETCH(QStringList, args);
+    const Run r = cli(args);
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("usage:") && r.out.contains("plan options:"), qPrintable(r.out));
+    QVERIFY2(r.err.isEmpty(), qPrintable(r.err));
 }
 
 void TestCli::infoDescribesTheTask()
