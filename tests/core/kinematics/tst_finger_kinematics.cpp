@@ -62,6 +62,9 @@ private slots:
     void ikRejectsABadSeed();
     void planarTwoLinkClosedForm();
     void mimicJacobianSumsBothJoints();
+    void linkPosesMatchTransformProducts_data() { addHandRows(); }
+    void linkPosesMatchTransformProducts();
+    void everyAxisDirectionTurnsTheRightWay();
 
 private:
     std::optional<HandModel> load(const QString& hand);
@@ -242,6 +245,88 @@ void TestFingerKinematics::mimicJacobianSumsBothJoints()
     const FingertipState u = fingertip(uncoupled, Eigen::Vector3d(0.1, 0.5, 0.0));
     QVERIFY((s.Jc.col(2) - u.Jc.col(2)).norm() > 1e-3);
     QVERIFY(std::abs(s.Jw.col(2).norm() - 2.0) < 1e-12); // two parallel unit axes
+}
+
+namespace {
+
+/// Link poses the textbook way: X_HB, then per joint its origin and an angle-axis rotation (or
+/// a translation along the axis) as transform products.
+std::vector<Pose> referenceLinkPoses(const Finger& f, const Eigen::VectorXd& q)
+{
+    std::vector<Pose> out;
+    Pose X = f.X_HB;
+    for (const ChainJoint& j : f.chain) {
+        const double v = j.dof < 0 ? 0.0 : j.multiplier * q[j.dof] + j.offset;
+        Pose M = Pose::Identity();
+        if (j.type == JointType::Revolute)
+            M.linear() = Eigen::AngleAxisd(v, j.axis).toRotationMatrix();
+        else if (j.type == JointType::Prismatic)
+            M.translation() = v * j.axis;
+        X = X * j.X_PJ * M;
+        out.push_back(X);
+    }
+    return out;
+}
+
+double poseDistance(const Pose& a, const Pose& b)
+{
+    return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
+}
+
+} // namespace
+
+void TestFingerKinematics::linkPosesMatchTransformProducts()
+{
+    QFETCH(QString, hand);
+    const auto h = load(hand);
+    if (!h)
+        QSKIP("../shared/data is not available");
+    std::mt19937 rng(5);
+    for (const Finger& f : h->fingers())
+        for (int k = 0; k < 200; ++k) {
+            const Eigen::VectorXd q = randomQ(f, rng);
+            const std::vector<Pose> got = linkPoses(f, q), want = referenceLinkPoses(f, q);
+            QCOMPARE(got.size(), want.size());
+            for (std::size_t i = 0; i < got.size(); ++i)
+                QVERIFY2(poseDistance(got[i], want[i]) < 1e-12, qPrintable(QString::fromStdString(f.name)));
+            QVERIFY((fingertipCenter(f, q) - want.back() * f.tipCenter_L).norm() < 1e-12);
+        }
+}
+
+void TestFingerKinematics::everyAxisDirectionTurnsTheRightWay()
+{
+    // One finger whose joints turn about ±x, ±y, ±z and two oblique axes, with a prismatic joint
+    // between: each axis case of the forward kinematics against angle-axis products.
+    Finger f;
+    f.name = "axes";
+    const std::vector<Vec3> axes = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3::UnitZ(),
+                                    -Vec3::UnitZ(), Vec3(1, 2, 3).normalized(), Vec3(-0.3, 0.1, 0.95).normalized()};
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (std::size_t k = 0; k <= axes.size(); ++k) {
+        ChainJoint j;
+        j.type = k == 3 ? JointType::Prismatic : JointType::Revolute;
+        j.axis = k < axes.size() ? axes[k] : Vec3::UnitZ();
+        j.X_PJ = Pose::Identity();
+        j.X_PJ.translation() = Vec3(u(rng), u(rng), u(rng)) * 0.03;
+        j.X_PJ.linear() = Eigen::AngleAxisd(u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+        j.dof = static_cast<int>(k);
+        j.childLink = "l" + std::to_string(k);
+        f.chain.push_back(j);
+        FingerDof d;
+        d.joint = "j" + std::to_string(k);
+        d.lower = -3.0;
+        d.upper = 3.0;
+        d.effort = 1.0;
+        f.dofs.push_back(d);
+    }
+    f.tipCenter_L = Vec3(0.01, 0.02, 0.03);
+    for (int trial = 0; trial < 100; ++trial) {
+        const Eigen::VectorXd q = randomQ(f, rng);
+        const std::vector<Pose> got = linkPoses(f, q), want = referenceLinkPoses(f, q);
+        for (std::size_t i = 0; i < got.size(); ++i)
+            QVERIFY2(poseDistance(got[i], want[i]) < 1e-12, qPrintable(QString("joint %1").arg(i)));
+    }
 }
 
 QTEST_APPLESS_MAIN(TestFingerKinematics)

@@ -38,6 +38,14 @@ Task reducedTask(const std::string& name)
         t.region.rpyStep = Vec3(0, 10 * M_PI / 180, 10 * M_PI / 180);
         t.mapResolution = std::max(t.mapResolution, 0.004);
     }
+    if (t.problem == 3 && !t.planar()) {
+        // Four start positions near the sample's best, every 12th shell point, three via points.
+        t.region.min = Vec3(0.044, 0.060, 0.173);
+        t.region.max = Vec3(0.054, 0.060, 0.183);
+        t.graspStride = std::max(t.graspStride, 12);
+        t.viaPoints = std::min(t.viaPoints, 3);
+        t.mapResolution = std::max(t.mapResolution, 0.004);
+    }
     if (t.problem == 3 && t.planar()) {
         t.region.step = Vec3(0.25, 0.25, 0.0);
         t.object.spacing = std::max(t.object.spacing, 0.05);
@@ -98,6 +106,7 @@ void TestPlanner::fastEqualsReference_data()
     QTest::newRow("problem 1, 2-D") << "paper_problem1_2d.json";
     QTest::newRow("problem 2, DLR/HIT II") << "paper_problem2_dlr.json";
     QTest::newRow("problem 3, 2-D") << "paper_problem3_2d.json";
+    QTest::newRow("problem 3, spatial, DLR/HIT II") << "dlr_problem3_sphere.json";
 }
 
 void TestPlanner::fastEqualsReference()
