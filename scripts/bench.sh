@@ -44,7 +44,7 @@ done
 echo
 
 echo "== end to end (maps cached)"
-for task in paper_problem1_2d paper_problem2_dlr paper_problem3_2d dlr_problem3_sphere; do
+for task in paper_problem1_2d paper_problem2_dlr paper_problem3_2d dlr_problem3_sphere dlr_problem3_ycb; do
     f=samples/tasks/$task.json
     "$cli" maps "$f" --cache "$cache" >/dev/null
     measure "$task" "$f" 1
@@ -52,9 +52,20 @@ for task in paper_problem1_2d paper_problem2_dlr paper_problem3_2d dlr_problem3_
 done
 echo
 
-echo "== fast path against the reference evaluator (same run)"
-measure "paper_problem1_2d (reference)" samples/tasks/paper_problem1_2d.json 1 --reference
-measure "paper_problem1_2d (fast)" samples/tasks/paper_problem1_2d.json 1
+echo "== fast path against the reference evaluator (same run, one thread)"
+# The reference evaluator (Algorithms 1-3 literally) on Problem 1 and on reduced instances of the
+# others (benchmarks/tasks/), which it finishes in seconds.
+for f in samples/tasks/paper_problem1_2d.json benchmarks/tasks/problem2_reduced.json \
+    benchmarks/tasks/problem3_2d_reduced.json benchmarks/tasks/problem3_sphere_reduced.json; do
+    task=$(basename "$f" .json)
+    "$cli" maps "$f" --cache "$cache" >/dev/null
+    measure "$task (reference)" "$f" 1 --reference
+    measure "$task (fast)" "$f" 1
+    awk -v r="$(grep -o '"elapsed_s": [0-9.e+-]*' "$out/$task (reference).json" | grep -o '[0-9.e+-]*$')" \
+        -v f="$(grep -o '"elapsed_s": [0-9.e+-]*' "$out/$task (fast).json" | grep -o '[0-9.e+-]*$')" \
+        'BEGIN { if (f > 0) printf "   speed-up of the fast path: %.1fx\n", r / f }'
+done
+echo
 
 if [ "${1:-}" != "--quick" ]; then
     echo
