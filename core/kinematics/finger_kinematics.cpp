@@ -116,6 +116,24 @@ void centerJacobian(const Axes& axes, const Vec3& center, J& Jc)
     }
 }
 
+/// A⁻¹ b for a symmetric positive definite 3 × 3 A, by an unrolled Cholesky factorisation (the
+/// IK's damped J Jᵀ + μI); LDLT with pivoting if rounding leaves a pivot that is not positive.
+Vec3 solveSpd3(const Mat3& A, const Vec3& b)
+{
+    const double l00 = std::sqrt(A(0, 0));
+    const double l10 = A(1, 0) / l00, l20 = A(2, 0) / l00;
+    const double d11 = A(1, 1) - l10 * l10;
+    const double l11 = std::sqrt(d11);
+    const double l21 = (A(2, 1) - l20 * l10) / l11;
+    const double d22 = A(2, 2) - l20 * l20 - l21 * l21;
+    if (!(A(0, 0) > 0.0) || !(d11 > 0.0) || !(d22 > 0.0))
+        return A.ldlt().solve(b);
+    const double l22 = std::sqrt(d22);
+    const double y0 = b[0] / l00, y1 = (b[1] - l10 * y0) / l11, y2 = (b[2] - l20 * y0 - l21 * y1) / l22;
+    const double x2 = y2 / l22, x1 = (y1 - l21 * x2) / l11, x0 = (y0 - l10 * x1 - l20 * x2) / l00;
+    return Vec3(x0, x1, x2);
+}
+
 /// 2 if every revolute axis is parallel (and prismatic axes perpendicular to it): the fingertip
 /// centre then moves in a plane; else 3. Rotations about parallel axes keep them parallel, so
 /// this holds at every q if it holds at one.
@@ -325,7 +343,7 @@ IkResult solveIk(const Finger& finger, const Vec3& target_H, const Eigen::Vector
             } else {
                 // The same damped step without the SVD: dq = Jᵀ (J Jᵀ + μ I)⁻¹ e, a 3 × 3 solve.
                 const Mat3 A = J * J.transpose() + mu * Mat3::Identity();
-                dq = J.transpose() * A.ldlt().solve(e);
+                dq = J.transpose() * solveSpd3(A, e);
             }
             bool changed = false;
             for (int i = 0; i < n; ++i) {
