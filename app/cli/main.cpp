@@ -187,6 +187,11 @@ int plan(const PlanArgs& a)
         const PlanEstimate e = estimatePlan(*loaded, options);
         std::cerr << "estimate: " << e.summary << '\n';
     }
+    // Refused before the maps are built: the estimate needs none.
+    if (auto fits = checkSearchFits(*loaded, options); !fits) {
+        std::cerr << "dexplan-cli: " << fits.error().toString() << '\n';
+        return kRefused;
+    }
     std::vector<std::string> warnings;
     auto maps = prepareMaps(*loaded, options, g_stop, progress, &warnings);
     if (!maps) {

@@ -1,10 +1,12 @@
 #include "core/planning/planner.h"
 
 #include "core/grasp/grasp_quality.h"
+#include "core/kinematics/finger_kinematics.h"
 #include "core/maps/workspace_map.h"
 #include "core/model/hand_model.h"
 #include "core/model/object_model.h"
 #include "core/model/task.h"
+#include "core/model/task_io.h"
 #include "core/planning/evaluator.h"
 #include "core/planning/planner_internal.h"
 #include "core/planning/start_poses.h"
@@ -12,7 +14,9 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <fmt/format.h>
+#include <limits>
 #include <mutex>
 #include <thread>
 #include <unordered_map>
@@ -29,16 +33,14 @@ Expected<LoadedTask> loadTask(const std::filesystem::path& taskFile)
     auto task = readTask(taskFile);
     if (!task)
         return std::unexpected(task.error());
-    auto loaded = loadTask(*task);
-    if (!loaded && loaded.error().file.empty()) {
-        Error e = loaded.error();
-        e.file = taskFile.string();
-        return std::unexpected(e);
-    }
-    return loaded;
+    return loadTask(*task, taskFile);
 }
 
-Expected<LoadedTask> loadTask(const Task& task)
+namespace {
+
+/// Loads the hand and the object and checks the task against them; errors name no file where
+/// the task file is at fault (the caller adds it).
+Expected<LoadedTask> loadChecked(const Task& task)
 {
     LoadedTask loaded;
     loaded.task = std::make_unique<Task>(task);
@@ -105,10 +107,157 @@ Expected<LoadedTask> loadTask(const Task& task)
     return loaded;
 }
 
+} // namespace
+
+Expected<LoadedTask> loadTask(const Task& task, const std::filesystem::path& file)
+{
+    auto loaded = loadChecked(task);
+    if (!loaded) {
+        Error e = loaded.error();
+        if (e.file.empty())
+            e.file = file.string();
+        return std::unexpected(e);
+    }
+    loaded->file = file;
+    return loaded;
+}
+
+namespace {
+
+/// A box inside one finger's fingertip-centre workspace (in H), from a coarse grid of its joint
+/// space: a few thousand forward kinematics, so that sizes can be estimated before any map is
+/// built. Every point is reachable, so the maps' bounds contain the box.
+Eigen::AlignedBox3d coarseReach(const Finger& finger)
+{
+    const int m = finger.dofCount();
+    const Eigen::VectorXd lo = finger.lower(), hi = finger.upper();
+    // About 4096 points; past 12 DOFs only the first 12 vary (no hand has such a finger).
+    const int varied = std::min(m, 12);
+    const int per = varied == 0 ? 1 : std::max(2, static_cast<int>(std::floor(std::pow(4096.0, 1.0 / varied))));
+    std::size_t total = 1;
+    for (int j = 0; j < varied; ++j)
+        total *= static_cast<std::size_t>(per);
+    Eigen::AlignedBox3d box;
+    Eigen::VectorXd q = 0.5 * (lo + hi);
+    for (std::size_t s = 0; s < total; ++s) {
+        std::size_t rest = s;
+        for (int j = 0; j < varied; ++j) {
+            const auto k = static_cast<double>(rest % static_cast<std::size_t>(per));
+            rest /= static_cast<std::size_t>(per);
+            q[j] = lo[j] + (hi[j] - lo[j]) * k / (per - 1);
+        }
+        box.extend(fingertipCenter(finger, q));
+    }
+    return box;
+}
+
+Eigen::AlignedBox3d coarseWorkspace(const LoadedTask& loaded)
+{
+    Eigen::AlignedBox3d box;
+    for (const int f : loaded.fingers)
+        box.extend(coarseReach(loaded.hand->fingers()[static_cast<std::size_t>(f)]));
+    return box;
+}
+
+// What buildHandMaps keeps per voxel while it builds a finger's grid: the nearest sample's index
+// and distance, then the mark.
+constexpr double kMapBytesPerVoxel = sizeof(std::int64_t) + sizeof(double) + sizeof(char);
+
+/// Voxels of the used fingers' grids at this voxel size, from each finger's reach: its extent
+/// over the voxel size, plus the margin of at least one voxel of growth the builder adds on
+/// either side. A lower bound, as the reach is.
+double mapVoxels(const std::vector<Eigen::AlignedBox3d>& reaches, bool planar, double voxel)
+{
+    double voxels = 0.0;
+    for (const Eigen::AlignedBox3d& reach : reaches) {
+        double cells = 1.0;
+        for (int a = 0; a < (planar ? 2 : 3); ++a)
+            cells *= std::ceil((reach.max()[a] - reach.min()[a]) / voxel) + 5.0;
+        voxels += cells;
+    }
+    return voxels;
+}
+
+std::string roughNumber(double v)
+{
+    return v < 1e7 ? fmt::format("{:.0f}", v) : fmt::format("{:.2g}", v);
+}
+
+/// Refuses a map_resolution whose voxel grids would not fit the memory limit, before they are
+/// allocated; names the finest resolution that fits.
+Expected<void> checkMapsFit(const LoadedTask& loaded, const PlanOptions& options)
+{
+    const double voxel = loaded.task->mapResolution;
+    if (!(voxel > 0.0) || !std::isfinite(voxel) || loaded.fingers.empty())
+        return {}; // the map builder says what is wrong with these
+    std::vector<Eigen::AlignedBox3d> reaches;
+    reaches.reserve(loaded.fingers.size());
+    for (const int f : loaded.fingers)
+        reaches.push_back(coarseReach(loaded.hand->fingers()[static_cast<std::size_t>(f)]));
+    const bool planar = loaded.hand->planar();
+    const double limit = static_cast<double>(options.memoryLimitBytes);
+    const double voxels = mapVoxels(reaches, planar, voxel);
+    const double bytes = voxels * kMapBytesPerVoxel;
+    if (bytes <= limit)
+        return {};
+    // The grids shrink with the square (planar) or cube of the voxel size: from there, two
+    // significant digits, rounded up to a size that fits (k / scale, so that it prints as such).
+    const double power = planar ? 2.0 : 3.0;
+    const double guess = voxel * std::pow(bytes / limit, 1.0 / power);
+    const double scale = std::pow(10.0, 1.0 - std::floor(std::log10(guess)));
+    double k = std::ceil(guess * scale);
+    for (int tries = 0; tries < 1000 && mapVoxels(reaches, planar, k / scale) * kMapBytesPerVoxel > limit; ++tries)
+        k += 1.0;
+    const double fits = k / scale;
+    const std::string advice = mapVoxels(reaches, planar, fits) * kMapBytesPerVoxel <= limit
+        ? fmt::format("; use a coarser map_resolution (at least {} m)", formatNumber(fits))
+        : std::string("; no map resolution fits it");
+    return fail(loaded.file.string(), "planner.map_resolution",
+                fmt::format("a map resolution of {} m gives workspace maps of about {} voxels, {} MiB, more than the "
+                            "limit of {} MiB{}",
+                            formatNumber(voxel), roughNumber(voxels), roughNumber(bytes / double(1 << 20)),
+                            options.memoryLimitBytes >> 20, advice));
+}
+
+const char* const kShrinkSearch = "; reduce the start region, its steps, the orientations or the point count";
+
+/// Refuses a search whose estimate exceeds the memory or time limit. The place is what sets the
+/// pose count: Problem 1's start poses, or the region.
+Expected<void> checkEstimate(const LoadedTask& loaded, const PlanOptions& options)
+{
+    const PlanEstimate estimate = estimatePlan(loaded, options);
+    const std::string place = loaded.task->problem == 1 ? "problem" : "problem.region";
+    if (estimate.bytes > options.memoryLimitBytes)
+        return fail(loaded.file.string(), place, "the search would need about " + estimate.summary + kShrinkSearch);
+    if (options.timeLimitSeconds > 0.0 && estimate.seconds > options.timeLimitSeconds)
+        return fail(loaded.file.string(), place, "the search would take about " + estimate.summary + kShrinkSearch);
+    return {};
+}
+
+/// Refuses an automatic region of this many start poses; the same words before and after the maps.
+Expected<void> checkAutomaticRegion(const LoadedTask& loaded, const PlanOptions& options, double poses)
+{
+    // Far beyond the limits the estimate is only a figure: keep its products finite.
+    const double counted = std::min(poses, 1e15);
+    const PlanEstimate e = estimatePlan(loaded, options, static_cast<long long>(counted));
+    const bool tooMany = poses > static_cast<double>(kMaxStartPoses);
+    if (!tooMany && e.bytes <= options.memoryLimitBytes
+        && !(options.timeLimitSeconds > 0.0 && e.seconds > options.timeLimitSeconds))
+        return {};
+    return fail(loaded.file.string(), "problem.region",
+                "the automatic region gives a search of about " + e.summary
+                    + (tooMany ? fmt::format(" (more than the limit of {} start poses)", kMaxStartPoses) : std::string())
+                    + "; give a box, coarser steps or fewer orientations");
+}
+
+} // namespace
+
 Expected<std::shared_ptr<const HandMaps>> prepareMaps(const LoadedTask& loaded, const PlanOptions& options,
                                                       const StopCondition& stop, const ProgressSink& progress,
                                                       std::vector<std::string>* warnings)
 {
+    if (auto fits = checkMapsFit(loaded, options); !fits)
+        return std::unexpected(fits.error());
     MapSettings settings;
     settings.voxelSize = loaded.task->mapResolution;
     Expected<HandMaps> maps = options.cacheDir.empty()
@@ -575,13 +724,14 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
         return fail("", "fingers", fmt::format("grasp enumeration supports up to {} fingers", kMaxEnumeratedFingers));
     if (options.shardCount < 1 || options.shardIndex < 0 || options.shardIndex >= options.shardCount)
         return fail("", "shard", fmt::format("shard {}/{} is not a valid slice", options.shardIndex + 1, options.shardCount));
-    const PlanEstimate estimate = estimatePlan(loaded, options);
-    if (estimate.bytes > options.memoryLimitBytes)
-        return fail("", "", "the search would need about " + estimate.summary
-                                + "; reduce the start region, its steps, the orientations or the point count");
-    if (options.timeLimitSeconds > 0.0 && estimate.seconds > options.timeLimitSeconds)
-        return fail("", "", "the search would take about " + estimate.summary
-                                + "; reduce the start region, its steps, the orientations or the point count");
+    if (auto fits = checkEstimate(loaded, options); !fits)
+        return std::unexpected(fits.error());
+    if (loaded.task->problem != 1 && loaded.task->region.automatic) {
+        // The maps give the automatic region's box: count its poses before sampling them.
+        const Eigen::AlignedBox3d box = startRegionBox(loaded, mapWorkspace(maps));
+        if (auto fits = checkAutomaticRegion(loaded, options, startPoseCount(loaded, box)); !fits)
+            return std::unexpected(fits.error());
+    }
     if (options.reference)
         return planReference(loaded, maps, options, stop, progress);
 
@@ -595,14 +745,6 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
     result.topK = topK;
     std::vector<StartPoseResult> all = sampleStartPoses(loaded, &maps);
     result.totalStartPoses = static_cast<long long>(all.size());
-    if (loaded.task->problem != 1 && loaded.task->region.automatic) {
-        // The automatic region's size is known only now.
-        const PlanEstimate known = estimatePlan(loaded, options, result.totalStartPoses);
-        if (known.bytes > options.memoryLimitBytes
-            || (options.timeLimitSeconds > 0.0 && known.seconds > options.timeLimitSeconds))
-            return fail("", "problem.region", "the automatic region gives a search of about " + known.summary
-                                                  + "; give a box, coarser steps or fewer orientations");
-    }
     if (options.shardCount > 1)
         result.shard = fmt::format("{}/{}", options.shardIndex + 1, options.shardCount);
     std::vector<PoseOutput> outputs;
@@ -632,6 +774,7 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
         work();
     } else {
         std::vector<std::jthread> pool;
+        pool.reserve(static_cast<std::size_t>(threads));
         for (int t = 0; t < threads; ++t)
             pool.emplace_back(work);
     }
@@ -694,6 +837,19 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
     return result;
 }
 
+Expected<void> checkSearchFits(const LoadedTask& loaded, const PlanOptions& options)
+{
+    if (auto fits = checkMapsFit(loaded, options); !fits)
+        return fits;
+    if (auto fits = checkEstimate(loaded, options); !fits)
+        return fits;
+    if (loaded.task->problem != 1 && loaded.task->region.automatic) {
+        const Eigen::AlignedBox3d box = startRegionBox(loaded, coarseWorkspace(loaded));
+        return checkAutomaticRegion(loaded, options, startPoseCount(loaded, box));
+    }
+    return {};
+}
+
 PlanEstimate estimatePlan(const LoadedTask& loaded, const PlanOptions& options, long long knownStartPoses)
 {
     PlanEstimate e;
@@ -711,19 +867,23 @@ PlanEstimate estimatePlan(const LoadedTask& loaded, const PlanOptions& options, 
     }
     e.startPoses = (e.startPoses + options.shardCount - 1) / std::max(1, options.shardCount);
     e.viaPoints = task.viaPoints;
-    const long long fingers = static_cast<long long>(loaded.fingers.size());
+    const double fingers = static_cast<double>(loaded.fingers.size());
     const bool enumerate = task.enumerateGrasps || task.grasps.empty();
-    const long long points = static_cast<long long>(loaded.object->shell().size()) / std::max(1, task.graspStride);
-    if (enumerate) {
-        e.perFingerChecks = e.startPoses * e.viaPoints * points * fingers;
-    } else {
-        e.perFingerChecks = e.startPoses * e.viaPoints * static_cast<long long>(task.grasps.size()) * fingers;
-        e.candidateEvaluations = e.startPoses * static_cast<long long>(task.grasps.size());
-    }
-    e.bytes = static_cast<std::size_t>(e.startPoses) * (sizeof(StartPoseResult) + 256)
-        + static_cast<std::size_t>(e.candidateEvaluations) * (sizeof(CandidateResult) + 128);
+    const double points = static_cast<double>(loaded.object->shell().size() / static_cast<std::size_t>(std::max(1, task.graspStride)));
+    const double poses = static_cast<double>(e.startPoses), via = static_cast<double>(e.viaPoints);
+    const double grasps = static_cast<double>(task.grasps.size());
+    // In floating point: a search far beyond any limit must still give a figure, not overflow.
+    const double checks = enumerate ? poses * via * points * fingers : poses * via * grasps * fingers;
+    const double evaluations = enumerate ? 0.0 : poses * grasps;
+    const double bytes = poses * (sizeof(StartPoseResult) + 256) + evaluations * (sizeof(CandidateResult) + 128);
+    auto whole = [](double v) {
+        return v < 9.2e18 ? static_cast<long long>(v) : std::numeric_limits<long long>::max();
+    };
+    e.perFingerChecks = whole(checks);
+    e.candidateEvaluations = whole(evaluations);
+    e.bytes = bytes < 1.8e19 ? static_cast<std::size_t>(bytes) : std::numeric_limits<std::size_t>::max();
     // Most per-finger checks stop at the voxel pre-filter; about a microsecond each on average.
-    e.seconds = static_cast<double>(e.perFingerChecks) * 1e-6 + static_cast<double>(e.candidateEvaluations) * 2e-5;
+    e.seconds = checks * 1e-6 + evaluations * 2e-5;
     e.summary = fmt::format("{} start poses × {} via points, {} per-finger checks, {} MiB, {:.0f} s", e.startPoses,
                             e.viaPoints, e.perFingerChecks, e.bytes >> 20, e.seconds);
     return e;

@@ -22,6 +22,7 @@ struct LoadedTask {
     std::unique_ptr<HandModel> hand;
     std::unique_ptr<ObjectModel> object;
     std::vector<int> fingers;          ///< indices into hand->fingers(), in the task's order
+    std::filesystem::path file;        ///< the task file, named by errors; empty for a task never saved
     LoadedTask();
     LoadedTask(LoadedTask&&) noexcept;
     LoadedTask& operator=(LoadedTask&&) noexcept;
@@ -32,8 +33,9 @@ struct LoadedTask {
 /// (finger names, planar or spatial, grasp contacts name used fingers).
 Expected<LoadedTask> loadTask(const std::filesystem::path& taskFile);
 
-/// Checks an already read task against its hand and loads the object (for tasks edited in memory).
-Expected<LoadedTask> loadTask(const Task& task);
+/// Checks an already read task against its hand and loads the object (for tasks edited in memory);
+/// file is the task file it was read from or will be saved to, for errors (empty if none).
+Expected<LoadedTask> loadTask(const Task& task, const std::filesystem::path& file = {});
 
 /// How to run the planner.
 struct PlanOptions {
@@ -48,12 +50,22 @@ struct PlanOptions {
     bool detailAllCandidates = false;  ///< fill per-via details for every reported candidate (else only the top ones)
 };
 
-/// Builds (or loads from the cache) the workspace maps of the used fingers.
+/// Builds (or loads from the cache) the workspace maps of the used fingers. Refuses first, before
+/// any allocation, a map_resolution whose voxel grids would exceed options.memoryLimitBytes.
 Expected<std::shared_ptr<const HandMaps>> prepareMaps(const LoadedTask& loaded, const PlanOptions& options,
                                                       const StopCondition& stop, const ProgressSink& progress,
                                                       std::vector<std::string>* warnings = nullptr);
 
+/// Refuses a search estimated above options.memoryLimitBytes or options.timeLimitSeconds, and a
+/// map_resolution whose maps would not fit the memory limit; needs no maps, so that a caller can
+/// refuse before building them. An automatic region is counted over a box inside the one its maps
+/// will give (from the fingertips' reach), so what passes here may still be refused by plan() once
+/// the maps give the exact box. Errors name loaded.file and the field to change.
+Expected<void> checkSearchFits(const LoadedTask& loaded, const PlanOptions& options);
+
 /// Solves the task's problem (1, 2 or 3). A stopped run returns its partial result, marked so.
+/// Refuses a search estimated too large (as checkSearchFits() does), and an automatic region too
+/// large for the maps' box.
 Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const PlanOptions& options,
                           const StopCondition& stop, const ProgressSink& progress);
 

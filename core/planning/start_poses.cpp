@@ -10,11 +10,66 @@
 
 namespace dexplan {
 
+double sampleCountReal(double lo, double hi, double step)
+{
+    if (!(step > 0.0) || !(hi > lo))
+        return 1.0;
+    return std::floor((hi - lo) / step + 1e-9) + 1.0;
+}
+
 int sampleCount(double lo, double hi, double step)
 {
-    if (!(step > 0.0) || hi <= lo)
-        return 1;
-    return static_cast<int>(std::floor((hi - lo) / step + 1e-9)) + 1;
+    return static_cast<int>(sampleCountReal(lo, hi, step));
+}
+
+Eigen::AlignedBox3d mapWorkspace(const HandMaps& maps)
+{
+    Eigen::AlignedBox3d box;
+    for (const FingerMap& m : maps.fingers())
+        box.extend(m.bounds());
+    return box;
+}
+
+Eigen::AlignedBox3d startRegionBox(const LoadedTask& loaded, const Eigen::AlignedBox3d& workspace_H)
+{
+    const Task& task = *loaded.task;
+    const StartRegion& region = task.region;
+    if (!region.automatic)
+        return Eigen::AlignedBox3d(region.min, region.max);
+    if (workspace_H.isEmpty())
+        return Eigen::AlignedBox3d(region.min, region.min);
+    const double grow = loaded.object->maxRadius();
+    Vec3 lo = workspace_H.min() - Vec3::Constant(grow);
+    Vec3 hi = workspace_H.max() + Vec3::Constant(grow);
+    // Shift against the motion so that every via point stays inside the grown box.
+    Vec3 dmin = Vec3::Zero(), dmax = Vec3::Zero();
+    for (const Motion& m : task.waypoints) {
+        dmin = dmin.cwiseMin(m.dp);
+        dmax = dmax.cwiseMax(m.dp);
+    }
+    lo -= dmin;
+    hi -= dmax;
+    if (loaded.hand->planar()) {
+        lo.z() = 0.0;
+        hi.z() = 0.0;
+    }
+    // A motion longer than the box leaves no position: AlignedBox3d would call that empty, the
+    // grid one position at lo (as sampleCount does for hi <= lo).
+    return Eigen::AlignedBox3d(lo, hi.cwiseMax(lo));
+}
+
+double startPoseCount(const LoadedTask& loaded, const Eigen::AlignedBox3d& box_H)
+{
+    const Task& task = *loaded.task;
+    if (task.problem == 1)
+        return static_cast<double>(task.startPoses.size());
+    const StartRegion& region = task.region;
+    double count = 1.0;
+    for (int a = 0; a < 3; ++a) {
+        count *= sampleCountReal(box_H.min()[a], box_H.max()[a], region.step[a]);
+        count *= sampleCountReal(region.rpyMin[a], region.rpyMax[a], region.rpyStep[a]);
+    }
+    return count;
 }
 
 std::vector<StartPoseResult> sampleStartPoses(const LoadedTask& loaded, const HandMaps* maps)
@@ -22,6 +77,7 @@ std::vector<StartPoseResult> sampleStartPoses(const LoadedTask& loaded, const Ha
     const Task& task = *loaded.task;
     std::vector<StartPoseResult> poses;
     if (task.problem == 1) {
+        poses.reserve(task.startPoses.size());
         for (const Pose& X : task.startPoses) {
             StartPoseResult r;
             r.index = static_cast<int>(poses.size());
@@ -35,32 +91,16 @@ std::vector<StartPoseResult> sampleStartPoses(const LoadedTask& loaded, const Ha
     }
 
     const StartRegion& region = task.region;
-    Vec3 lo = region.min, hi = region.max;
-    if (region.automatic && maps) {
-        Eigen::AlignedBox3d box;
-        for (const FingerMap& m : maps->fingers())
-            box.extend(m.bounds());
-        const double grow = loaded.object->maxRadius();
-        lo = box.min() - Vec3::Constant(grow);
-        hi = box.max() + Vec3::Constant(grow);
-        // Shift against the motion so that every via point stays inside the grown box.
-        Vec3 dmin = Vec3::Zero(), dmax = Vec3::Zero();
-        for (const Motion& m : task.waypoints) {
-            dmin = dmin.cwiseMin(m.dp);
-            dmax = dmax.cwiseMax(m.dp);
-        }
-        lo -= dmin;
-        hi -= dmax;
-        if (loaded.hand->planar()) {
-            lo.z() = 0.0;
-            hi.z() = 0.0;
-        }
-    }
+    const Eigen::AlignedBox3d box = startRegionBox(loaded, maps ? mapWorkspace(*maps) : Eigen::AlignedBox3d());
+    const Vec3 lo = box.min(), hi = box.max();
     std::array<int, 3> n{}, m{};
+    std::size_t total = 1;
     for (int a = 0; a < 3; ++a) {
         n[a] = sampleCount(lo[a], hi[a], region.step[a]);
         m[a] = sampleCount(region.rpyMin[a], region.rpyMax[a], region.rpyStep[a]);
+        total *= static_cast<std::size_t>(n[a]) * static_cast<std::size_t>(m[a]);
     }
+    poses.reserve(total);
     const Mat3 R0 = rotationFromRpy(region.orientation);
     for (int ix = 0; ix < n[0]; ++ix)
         for (int iy = 0; iy < n[1]; ++iy)
@@ -84,7 +124,7 @@ std::vector<StartPoseResult> sampleStartPoses(const LoadedTask& loaded, const Ha
                             r.rpy = rpyFromRotation(r.X_HO.linear());
                             r.gridIndex = {ix, iy, iz};
                             r.orientationIndex = {ra, rb, rc};
-                            poses.push_back(r);
+                            poses.push_back(std::move(r));
                         }
     return poses;
 }

@@ -100,8 +100,7 @@ void TestHugeSearches::refusedUpFront_data()
     QTest::addColumn<QJsonObject>("task");
     QTest::addColumn<QStringList>("options");
     QTest::addColumn<int>("exitCode");
-    QTest::addColumn<QString>("pattern"); // the last line of stderr, a regular expression
-    QTest::addColumn<QString>("bug");     // non-empty: a known bug, the row is expected to fail
+    QTest::addColumn<QString>("pattern"); // the last line of stderr after the file's name, a regular expression
 
     // The estimate after its pose and via point counts, then what to shrink.
     const QString rest = "[0-9]+ per-finger checks, [0-9]+ MiB, [0-9]+ s" + QRegularExpression::escape(kShrink) + "$";
@@ -110,52 +109,49 @@ void TestHugeSearches::refusedUpFront_data()
     QJsonObject box = p3;
     set(box, "problem", "region", "step", QJsonArray{0.001, 0.001, 0.05});
     QTest::newRow("7.5 million start poses: memory") << "box" << box << QStringList() << 3
-                                                     << "^dexplan-cli: the search would need about 7505501 start poses × 11 via "
-                                                        "points, " + rest
-                                                     << QString();
+                                                     << "problem\\.region: the search would need about 7505501 start poses × 11 via "
+                                                        "points, " + rest;
 
     QJsonObject medium = p3;
     set(medium, "problem", "region", "step", QJsonArray{0.01, 0.01, 0.05});
     QTest::newRow("75551 start poses against --time-limit 60") << "medium" << medium << QStringList{"--time-limit", "60"} << 3
-                                                               << "^dexplan-cli: the search would take about 75551 start poses × 11 via "
-                                                                  "points, " + rest
-                                                               << QString();
+                                                               << "problem\\.region: the search would take about 75551 start poses × 11 "
+                                                                  "via points, " + rest;
 
     QJsonObject beyond = p3;
     set(beyond, "problem", "region", "step", QJsonArray{0.0001, 0.0001, 0.05});
     QTest::newRow("750 million start poses: refused by the reader")
         << "beyond" << beyond << QStringList() << 2
-        << QString("^dexplan-cli: .*beyond\\.json: problem\\.region: the region has 7\\.5e\\+08 start poses \\(30001 × 25001 × 1 "
-                   "positions × 1 orientations\\), more than the limit of 10000000; use larger steps or a smaller box$")
-        << QString();
+        << QString("problem\\.region: the region has 7\\.5e\\+08 start poses \\(30001 × 25001 × 1 positions × 1 orientations\\), "
+                   "more than the limit of 10000000; use larger steps or a smaller box$");
 
     QJsonObject p2 = readSample("paper_problem2_dlr.json");
     set(p2, "planner", "", "map_resolution", 0.004);
     QTest::newRow("the paper's Problem 2 against --time-limit 1")
         << "p2" << p2 << QStringList{"--time-limit", "1"} << 3
-        << "^dexplan-cli: the search would take about 90552 start poses × 10 via points, " + rest
-        << QString();
+        << "problem\\.region: the search would take about 90552 start poses × 10 via points, " + rest;
 
     QJsonObject automatic = p3;
     set(automatic, "problem", "region", "automatic", true);
     set(automatic, "problem", "region", "min", QJsonValue::Undefined);
     set(automatic, "problem", "region", "max", QJsonValue::Undefined);
     set(automatic, "problem", "region", "step", QJsonArray{0.00001, 0.00001, 0.05});
-    QTest::newRow("automatic region with a 10 µm step")
+    // Counted over a box inside the maps' (from the fingertips' reach) before any map is built: about
+    // 2·10¹¹ poses, which sampling would try to allocate.
+    QTest::newRow("an automatic region with a 10 µm step")
         << "automatic" << automatic << QStringList() << 3
-        << "^dexplan-cli: .*problem\\.region: the automatic region gives a search of about .*; give a box, coarser steps or "
-           "fewer orientations$"
-        << "plan (core/planning/planner.cpp) estimates an automatic region from sampleStartPoses()' result, but "
-           "sampleStartPoses (core/planning/start_poses.cpp) has by then tried to materialise ~10^11 poses and dies in "
-           "std::bad_alloc: the count must come from the derived box before sampling";
+        << "problem\\.region: the automatic region gives a search of about [0-9]{12} start poses × 11 via points, "
+           "[0-9]+ per-finger checks, [0-9]+ MiB, [0-9]+ s \\(more than the limit of 10000000 start poses\\); give a box, "
+           "coarser steps or fewer orientations$";
 
+    // Grids of about 10¹³ voxels: refused from the fingertips' reach before one is allocated.
     QJsonObject voxels = p3;
     set(voxels, "planner", "", "map_resolution", 1e-6);
     set(voxels, "problem", "region", "step", QJsonArray{0.5, 0.5, 0.05});
-    QTest::newRow("map resolution of 1 µm")
-        << "voxels" << voxels << QStringList() << 2 << ".*map_resolution.*"
-        << "nothing bounds the voxel grid: the task reader (core/model/task_io.cpp) takes any map_resolution > 0 and "
-           "buildHandMaps (core/maps/workspace_map.cpp) allocates the grid until std::bad_alloc";
+    QTest::newRow("a 1 µm map resolution")
+        << "voxels" << voxels << QStringList() << 3
+        << "planner\\.map_resolution: a map resolution of 1e-06 m gives workspace maps of about [0-9.]+e\\+[0-9]+ voxels, "
+           "[0-9.]+e\\+[0-9]+ MiB, more than the limit of 2048 MiB; use a coarser map_resolution \\(at least 0\\.[0-9]+ m\\)$";
 }
 
 void TestHugeSearches::refusedUpFront()
@@ -165,18 +161,13 @@ void TestHugeSearches::refusedUpFront()
     QFETCH(QStringList, options);
     QFETCH(int, exitCode);
     QFETCH(QString, pattern);
-    QFETCH(QString, bug);
     const QString file = write(name, task);
     const QString out = m_dir.filePath(name + ".result.json");
     // Refusing takes seconds and little memory, whatever the search would need.
     const CliRun r = runCli(QStringList{"plan", file, "-o", out, "--no-cache", "-q"} + options, 30000, 1024);
-    const QRegularExpression expected(pattern);
+    // The message names the task file, then the field to change.
+    const QRegularExpression expected("^dexplan-cli: " + QRegularExpression::escape(file) + ": " + pattern);
     QVERIFY(expected.isValid());
-    if (!bug.isEmpty()) {
-        QEXPECT_FAIL("", qPrintable(bug), Abort);
-        QVERIFY2(r.finished && r.exitCode == exitCode && expected.match(lastLine(r.err)).hasMatch(), qPrintable(describe(r)));
-        return;
-    }
     QVERIFY2(r.exitCode == exitCode, qPrintable(describe(r)));
     QVERIFY2(expected.match(lastLine(r.err)).hasMatch(), qPrintable(lastLine(r.err)));
     QVERIFY(!QFile::exists(out));

@@ -9,6 +9,7 @@
 #include "core/model/task.h"
 #include "core/planning/planner.h"
 #include "core/planning/result_io.h"
+#include "core/planning/start_poses.h"
 
 #include <QTest>
 
@@ -90,6 +91,9 @@ private slots:
     void automaticRegionFollowsTheWorkspace();
     void cancelGivesPartialResult();
     void estimateRefusesHugeSearches();
+    void refusedBeforeTheMaps_data();
+    void refusedBeforeTheMaps();
+    void suggestedMapResolutionFits();
 };
 
 void TestPlanner::fastEqualsReference_data()
@@ -361,6 +365,8 @@ void TestPlanner::automaticRegionFollowsTheWorkspace()
         }
         QCOMPARE(pose.position.z(), 0.0);
     }
+    // What the refusals count before sampling is what sampling gives.
+    QCOMPARE(startPoseCount(p.loaded, startRegionBox(p.loaded, mapWorkspace(*p.maps))), static_cast<double>(r.poses.size()));
 }
 
 void TestPlanner::cancelGivesPartialResult()
@@ -390,6 +396,75 @@ void TestPlanner::estimateRefusesHugeSearches()
     auto r = plan(*loaded, **maps, o, StopCondition{}, {});
     QVERIFY(!r.has_value());
     QVERIFY(QString::fromStdString(r.error().message).contains("reduce the start region"));
+}
+
+void TestPlanner::refusedBeforeTheMaps_data()
+{
+    QTest::addColumn<double>("mapResolution");
+    QTest::addColumn<double>("step");
+    QTest::addColumn<QString>("place");
+    QTest::addColumn<QString>("start"); // of the message
+    QTest::newRow("1 µm voxels") << 1e-6 << 0.5 << "planner.map_resolution" << "a map resolution of 1e-06 m gives";
+    QTest::newRow("automatic region, 10 µm steps") << 0.002 << 1e-5 << "problem.region"
+                                                   << "the automatic region gives a search of about";
+}
+
+void TestPlanner::refusedBeforeTheMaps()
+{
+    // Either would exhaust the memory once the maps or the poses were made: refused from the
+    // fingertips' reach alone, naming the task file and the field.
+    QFETCH(double, mapResolution);
+    QFETCH(double, step);
+    QFETCH(QString, place);
+    QFETCH(QString, start);
+    Task t = reducedTask("paper_problem3_2d.json");
+    t.region.automatic = true;
+    t.region.step = Vec3(step, step, 0.0);
+    t.mapResolution = mapResolution;
+    auto loaded = loadTask(t, "/tasks/huge.json");
+    QVERIFY(loaded.has_value());
+    QCOMPARE(QString::fromStdString(loaded->file.string()), QString("/tasks/huge.json"));
+    const auto fits = checkSearchFits(*loaded, PlanOptions{});
+    QVERIFY(!fits.has_value());
+    QCOMPARE(QString::fromStdString(fits.error().file), QString("/tasks/huge.json"));
+    QCOMPARE(QString::fromStdString(fits.error().place), place);
+    QVERIFY2(QString::fromStdString(fits.error().message).startsWith(start), fits.error().message.c_str());
+    if (place == "planner.map_resolution") {
+        // prepareMaps refuses it too, for callers that do not ask first.
+        auto maps = prepareMaps(*loaded, PlanOptions{}, StopCondition{}, {});
+        QVERIFY(!maps.has_value());
+        QCOMPARE(maps.error().toString(), fits.error().toString());
+    }
+}
+
+void TestPlanner::suggestedMapResolutionFits()
+{
+    // The resolution the refusal suggests passes under the same limit; half of it does not.
+    Task t = reducedTask("paper_problem3_2d.json");
+    t.mapResolution = 1e-5;
+    auto loaded = loadTask(t);
+    QVERIFY(loaded.has_value());
+    PlanOptions o;
+    o.memoryLimitBytes = std::size_t(64) << 20;
+    const auto refused = checkSearchFits(*loaded, o);
+    QVERIFY(!refused.has_value());
+    const std::string& message = refused.error().message;
+    const std::string key = "(at least ";
+    const std::size_t at = message.find(key);
+    QVERIFY2(at != std::string::npos, message.c_str());
+    const double suggested = std::stod(message.substr(at + key.size()));
+    QVERIFY2(suggested > t.mapResolution, message.c_str());
+    Task fine = t;
+    fine.mapResolution = suggested;
+    auto fits = loadTask(fine);
+    QVERIFY(fits.has_value());
+    const auto passed = checkSearchFits(*fits, o);
+    QVERIFY2(passed.has_value(), passed ? "" : passed.error().toString().c_str());
+    Task finer = t;
+    finer.mapResolution = suggested / 2;
+    auto tooFine = loadTask(finer);
+    QVERIFY(tooFine.has_value());
+    QVERIFY(!checkSearchFits(*tooFine, o).has_value());
 }
 
 QTEST_APPLESS_MAIN(TestPlanner)
