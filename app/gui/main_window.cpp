@@ -1198,7 +1198,7 @@ bool MainWindow::startPlanning()
     PlanOptions options;
     options.threads = QSettings().value(settings::kThreads, 0).toInt();
     m_job->setOptions(options);
-    if (!m_job->start(m_document->task()))
+    if (!m_job->start(m_document->task(), m_document->filePath()))
         return false;
     m_discardRunningResult = false;
     m_progress->setValue(0);

@@ -76,18 +76,18 @@ QString PlanningJob::defaultCacheDir()
     return QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + QStringLiteral("/maps");
 }
 
-bool PlanningJob::start(const Task& task)
+bool PlanningJob::start(const Task& task, const std::filesystem::path& file)
 {
     if (m_running)
         return false;
-    return launch(nullptr, std::make_shared<const Task>(task));
+    return launch(nullptr, std::make_shared<const Task>(task), file);
 }
 
 bool PlanningJob::start(std::shared_ptr<const LoadedTask> loaded)
 {
     if (m_running || !loaded || !loaded->task)
         return false;
-    return launch(std::move(loaded), nullptr);
+    return launch(std::move(loaded), nullptr, {});
 }
 
 void PlanningJob::cancel()
@@ -116,7 +116,8 @@ QString PlanningJob::stageText(const QString& stage)
     return stage.at(0).toUpper() + stage.mid(1);
 }
 
-bool PlanningJob::launch(std::shared_ptr<const LoadedTask> loaded, std::shared_ptr<const Task> task)
+bool PlanningJob::launch(std::shared_ptr<const LoadedTask> loaded, std::shared_ptr<const Task> task,
+                         const std::filesystem::path& file)
 {
     m_stop = StopCondition();
     m_progressState = std::make_shared<ProgressState>();
@@ -131,7 +132,7 @@ bool PlanningJob::launch(std::shared_ptr<const LoadedTask> loaded, std::shared_p
     // only through the destructor, which waits for it.
     const StopCondition stop = m_stop;
     const std::shared_ptr<ProgressState> state = m_progressState;
-    auto work = [loaded, task, options, stop, state]() -> Outcome {
+    auto work = [loaded, task, file, options, stop, state]() -> Outcome {
         Outcome out;
         const ProgressSink sink = [state](const Progress& p) { state->report(p.stage, p.fraction); };
         auto stoppedResult = [](int problem) {
@@ -144,7 +145,7 @@ bool PlanningJob::launch(std::shared_ptr<const LoadedTask> loaded, std::shared_p
             std::shared_ptr<const LoadedTask> input = loaded;
             if (!input) {
                 state->report("loading", 0.0);
-                auto result = loadTask(*task);
+                auto result = loadTask(*task, file);
                 if (!result) {
                     out.kind = Outcome::Kind::Failed;
                     out.error = result.error().toString();
@@ -158,6 +159,12 @@ bool PlanningJob::launch(std::shared_ptr<const LoadedTask> loaded, std::shared_p
             if (stop.stopRequested()) {
                 out.kind = Outcome::Kind::Cancelled;
                 out.result = stoppedResult(problem);
+                return out;
+            }
+            // A search too large is refused before its maps are built.
+            if (auto fits = checkSearchFits(*input, options); !fits) {
+                out.kind = Outcome::Kind::Failed;
+                out.error = fits.error().toString();
                 return out;
             }
             std::vector<std::string> warnings;

@@ -37,8 +37,9 @@ public:
     /// The map cache folder: QStandardPaths::CacheLocation + "/maps".
     static QString defaultCacheDir();
 
-    /// Loads the task (hand, object) on the worker, then plans. False if a run is in progress.
-    bool start(const Task& task);
+    /// Loads the task (hand, object) on the worker, then plans. file is the task's file, which
+    /// errors name (empty for a task never saved). False if a run is in progress.
+    bool start(const Task& task, const std::filesystem::path& file = {});
     /// Plans an already loaded task. False if a run is in progress or loaded is null.
     bool start(std::shared_ptr<const LoadedTask> loaded);
 
@@ -81,7 +82,8 @@ public:
     struct ProgressState;
 
 private:
-    bool launch(std::shared_ptr<const LoadedTask> loaded, std::shared_ptr<const Task> task);
+    bool launch(std::shared_ptr<const LoadedTask> loaded, std::shared_ptr<const Task> task,
+                const std::filesystem::path& file);
     void onWorkerFinished();
     void flushProgress();
 

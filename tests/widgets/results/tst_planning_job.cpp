@@ -18,6 +18,7 @@ using namespace dexplan::ui;
 namespace {
 
 const QString kProblem1 = QStringLiteral(DEXPLAN_SAMPLES_DIR "/tasks/paper_problem1_2d.json");
+const QString kProblem3 = QStringLiteral(DEXPLAN_SAMPLES_DIR "/tasks/paper_problem3_2d.json");
 
 /// Reads a sample task, or explains why not.
 std::optional<Task> sampleTask(const QString& file, QString* why)
@@ -76,6 +77,8 @@ private slots:
     void cancelIsQuickAndPartial();
     void failingTaskReportsError_data();
     void failingTaskReportsError();
+    void hugeSearchRefusedBeforeTheMaps_data();
+    void hugeSearchRefusedBeforeTheMaps();
     void destroyingRunningJobIsSafe();
     void stageNamesAreReadable_data();
     void stageNamesAreReadable();
@@ -245,6 +248,47 @@ void TestPlanningJob::failingTaskReportsError()
     QVERIFY2(message.contains(expectedInMessage), qPrintable(message));
     QVERIFY2(message.size() > expectedInMessage.size() + 10, qPrintable(message)); // says what is wrong
     QVERIFY(!job.isRunning());
+}
+
+void TestPlanningJob::hugeSearchRefusedBeforeTheMaps_data()
+{
+    QTest::addColumn<double>("mapResolution");
+    QTest::addColumn<double>("step");
+    QTest::addColumn<QString>("expected"); // the message after the task file's name
+    QTest::newRow("1 µm map resolution") << 1e-6 << 0.5
+                                         << QStringLiteral(": planner.map_resolution: a map resolution of 1e-06 m gives");
+    QTest::newRow("automatic region with a 10 µm step")
+        << 0.002 << 1e-5 << QStringLiteral(": problem.region: the automatic region gives a search of about");
+}
+
+void TestPlanningJob::hugeSearchRefusedBeforeTheMaps()
+{
+    // As the command line refuses them: at once, before any map is built, naming the file and the field.
+    QFETCH(double, mapResolution);
+    QFETCH(double, step);
+    QFETCH(QString, expected);
+    QString why;
+    auto task = sampleTask(kProblem3, &why);
+    if (!task)
+        QSKIP(qPrintable(why));
+    task->region.automatic = true;
+    task->region.step = Vec3(step, step, 0.0);
+    task->mapResolution = mapResolution;
+    const std::filesystem::path file = "/tasks/unsaved_edit.json";
+    PlanningJob job;
+    QSignalSpy progress(&job, &PlanningJob::progress);
+    QSignalSpy failed(&job, &PlanningJob::failed);
+    QSignalSpy finished(&job, &PlanningJob::finished);
+    QElapsedTimer timer;
+    timer.start();
+    QVERIFY(job.start(*task, file));
+    QVERIFY(failed.wait(30'000));
+    QVERIFY2(timer.elapsed() < 10'000, qPrintable(QString::number(timer.elapsed())));
+    QCOMPARE(finished.count(), 0);
+    const QString message = failed.at(0).at(0).toString();
+    QVERIFY2(message.startsWith(QString::fromStdString(file.string()) + expected), qPrintable(message));
+    for (const QList<QVariant>& p : progress)
+        QVERIFY2(p.at(0).toString() != PlanningJob::stageText(QStringLiteral("maps")), "maps were built first");
 }
 
 void TestPlanningJob::destroyingRunningJobIsSafe()
