@@ -507,6 +507,22 @@ private:
         }
     }
 
+    /// A pose the stop cut short: blank, as a pose the run never reached, and nothing of it in the
+    /// run's counts, so that a partial result describes exactly its evaluated poses.
+    static void discard(PoseOutput& out)
+    {
+        const StartPoseResult& sampled = out.pose;
+        StartPoseResult blank;
+        blank.index = sampled.index;
+        blank.X_HO = sampled.X_HO;
+        blank.position = sampled.position;
+        blank.rpy = sampled.rpy;
+        blank.gridIndex = sampled.gridIndex;
+        blank.orientationIndex = sampled.orientationIndex;
+        out = PoseOutput{};
+        out.pose = std::move(blank);
+    }
+
     void classify(StartPoseResult& pose, int palmVia, const std::vector<char>& reach, const std::vector<char>& feas)
     {
         const bool allReach = std::all_of(reach.begin(), reach.end(), [](char c) { return c != 0; });
@@ -543,7 +559,7 @@ private:
         for (std::size_t i = 0; i < n; ++i) {
             for (std::size_t k = 0; k < shell.size(); k += static_cast<std::size_t>(m_stride)) {
                 if ((k & 63) == 0 && m_stop.stopRequested()) {
-                    pose.evaluated = false;
+                    discard(out);
                     return;
                 }
                 // Past a palm collision no candidate survives: the start is all the sets need.
@@ -591,8 +607,7 @@ private:
         long long counter = 0;
         for (;;) {
             if ((++counter & 255) == 0 && m_stop.stopRequested()) {
-                pose.evaluated = false;
-                out.compact.clear();
+                discard(out);
                 return;
             }
             std::array<int, kMaxEnumeratedFingers> key{};

@@ -99,20 +99,30 @@ QString inconsistency(const PlanResult& r, bool stopRequested)
     if (r.partial && !stopRequested)
         return "marked partial, but nothing asked it to stop";
     const long long candidates = static_cast<long long>(r.candidates.size());
+    long long evaluated = 0;
     for (std::size_t i = 0; i < r.poses.size(); ++i) {
         const StartPoseResult& p = r.poses[i];
         const QString at = QString("start pose %1: ").arg(p.index);
         if (!p.evaluated) {
             if (!r.partial)
                 return at + "not evaluated in a complete result";
-            // Its valid_candidates may keep what was counted before the stop (reported, not checked here).
-            if (p.set != PoseSet::X || p.bestCandidate != -1 || std::isfinite(p.bestPenalty))
-                return at + QString("not evaluated, yet set %1, best candidate %2, best P %3")
+            // Blank, whether the stop came before it or part-way through it.
+            if (p.set != PoseSet::X || p.bestCandidate != -1 || std::isfinite(p.bestPenalty) || p.validCandidates != 0
+                || p.evaluatedCandidates != 0 || p.rejection != Rejection::None || p.rejectedAtVia != -1
+                || !p.detail.empty())
+                return at + QString("not evaluated, yet set %1, best candidate %2, best P %3, %4 of %5 candidates valid, "
+                                    "rejection %6 at via %7 (%8)")
                                 .arg(poseSetId(p.set))
                                 .arg(p.bestCandidate)
-                                .arg(p.bestPenalty);
+                                .arg(p.bestPenalty)
+                                .arg(p.validCandidates)
+                                .arg(p.evaluatedCandidates)
+                                .arg(rejectionId(p.rejection))
+                                .arg(p.rejectedAtVia)
+                                .arg(QString::fromStdString(p.detail));
             continue;
         }
+        evaluated += p.evaluatedCandidates;
         const bool final = p.set == PoseSet::XFinal;
         if (final != (p.bestCandidate >= 0) || final != (p.validCandidates > 0))
             return at + QString("set %1 with best candidate %2 and %3 valid candidates")
@@ -137,6 +147,15 @@ QString inconsistency(const PlanResult& r, bool stopRequested)
         if (!r.poses[static_cast<std::size_t>(c.startPose)].evaluated)
             return QString("a candidate of start pose %1, which was not evaluated").arg(c.startPose);
     }
+    // The run's counts are those of its evaluated poses: each evaluated candidate once, by its reason.
+    long long byReason = 0;
+    for (const long long n : r.rejections)
+        byReason += n;
+    if (r.evaluations != evaluated || byReason != evaluated)
+        return QString("%1 candidates evaluated, %2 counted by reason, but the evaluated poses have %3")
+            .arg(r.evaluations)
+            .arg(byReason)
+            .arg(evaluated);
     if (r.bestPose >= 0) {
         const double best = r.poses[static_cast<std::size_t>(r.bestPose)].bestPenalty;
         for (const StartPoseResult& p : r.poses)
