@@ -1,5 +1,6 @@
 #include "core/planning/planner.h"
 
+#include "core/common/json_writer.h"
 #include "core/grasp/grasp_quality.h"
 #include "core/kinematics/finger_kinematics.h"
 #include "core/maps/workspace_map.h"
@@ -55,22 +56,29 @@ Expected<LoadedTask> loadChecked(const Task& task)
         return std::unexpected(object.error());
     loaded.object = std::make_unique<ObjectModel>(std::move(*object));
 
+    // Places are the task file's field paths (docs/task-format.md); names are quoted as the task
+    // reader quotes them.
     const HandModel& h = *loaded.hand;
-    auto fingerList = [&h] {
+    auto quoted = [](std::string_view s) {
+        std::string out;
+        JsonWriter::appendString(out, s);
+        return out;
+    };
+    auto handFingers = [&h, &quoted] {
         std::string names;
         for (const Finger& f : h.fingers())
-            names += (names.empty() ? "" : ", ") + f.name;
-        return names;
+            names += (names.empty() ? "" : ", ") + quoted(f.name);
+        return "the fingers of " + h.profilePath().filename().string() + " (" + names + ")";
     };
     if (task.fingers.empty())
-        return fail("", "fingers", "no fingers are used; the hand has: " + fingerList());
+        return fail("", "hand.fingers", "expected at least one of " + handFingers() + ", found none");
     for (std::size_t i = 0; i < task.fingers.size(); ++i) {
         const int index = h.fingerIndex(task.fingers[i]);
         if (index < 0)
-            return fail("", fmt::format("fingers[{}]", i),
-                        "unknown finger '" + task.fingers[i] + "'; the hand has: " + fingerList());
+            return fail("", fmt::format("hand.fingers[{}]", i),
+                        "expected one of " + handFingers() + ", found " + quoted(task.fingers[i]));
         if (std::find(loaded.fingers.begin(), loaded.fingers.end(), index) != loaded.fingers.end())
-            return fail("", fmt::format("fingers[{}]", i), "finger '" + task.fingers[i] + "' is listed twice");
+            return fail("", fmt::format("hand.fingers[{}]", i), "finger " + quoted(task.fingers[i]) + " is listed twice");
         loaded.fingers.push_back(index);
     }
     if (task.declaredPlanar != h.planar())
@@ -79,31 +87,34 @@ Expected<LoadedTask> loadChecked(const Task& task)
                         + ", but its profile " + h.profilePath().filename().string() + " says "
                         + (h.planar() ? "planar" : "spatial"));
     if (h.planar() && !loaded.object->planar())
-        return fail("", "object", "the hand is planar, so the object must be planar too (a rectangle)");
+        return fail("", "object.shape", "the hand is planar, so the object must be planar too (a \"rectangle\")");
     if (!h.planar() && loaded.object->planar())
-        return fail("", "object", "a rectangle is planar, but the hand is spatial");
+        return fail("", "object.shape", "a \"rectangle\" is planar, but the hand is spatial");
+    std::string usedFingers;
+    for (const std::string& f : task.fingers)
+        usedFingers += (usedFingers.empty() ? "" : ", ") + quoted(f);
     for (std::size_t g = 0; g < task.grasps.size(); ++g) {
         const CandidateGrasp& grasp = task.grasps[g];
-        const std::string place = fmt::format("grasps[{}]", g);
+        const std::string place = fmt::format("problem.grasps[{}]", g);
         if (grasp.contacts.size() != task.fingers.size())
             return fail("", place + ".contacts",
-                        fmt::format("expected one contact per used finger ({}), found {}", task.fingers.size(),
+                        fmt::format("expected one contact for each of the {} used fingers, found {}", task.fingers.size(),
                                     grasp.contacts.size()));
         for (std::size_t c = 0; c < grasp.contacts.size(); ++c) {
             const auto& name = grasp.contacts[c].finger;
             if (std::find(task.fingers.begin(), task.fingers.end(), name) == task.fingers.end())
                 return fail("", fmt::format("{}.contacts[{}].finger", place, c),
-                            "'" + name + "' is not one of the used fingers");
+                            "expected one of the used fingers (hand.fingers: " + usedFingers + "), found " + quoted(name));
             for (std::size_t d = 0; d < c; ++d)
                 if (grasp.contacts[d].finger == name)
                     return fail("", fmt::format("{}.contacts[{}].finger", place, c),
-                                "finger '" + name + "' has two contacts");
+                                "finger " + quoted(name) + " has two contacts in this grasp");
         }
     }
     if ((task.problem == 1 || task.problem == 2) && task.grasps.empty() && !(task.problem == 1 && task.enumerateGrasps))
-        return fail("", "grasps", fmt::format("problem {} needs candidate grasps", task.problem));
+        return fail("", "problem.grasps", fmt::format("problem {} needs candidate grasps", task.problem));
     if (task.problem == 1 && task.startPoses.empty())
-        return fail("", "start_poses", "problem 1 needs at least one start pose");
+        return fail("", "problem.start_poses", "problem 1 needs at least one start pose");
     return loaded;
 }
 
@@ -736,7 +747,9 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
                           const StopCondition& stop, const ProgressSink& progress)
 {
     if (loaded.fingers.size() > static_cast<std::size_t>(kMaxEnumeratedFingers) && loaded.task->enumerateGrasps)
-        return fail("", "fingers", fmt::format("grasp enumeration supports up to {} fingers", kMaxEnumeratedFingers));
+        return fail(loaded.file.string(), "hand.fingers",
+                    fmt::format("grasp enumeration supports up to {} fingers, found {}", kMaxEnumeratedFingers,
+                                loaded.fingers.size()));
     if (options.shardCount < 1 || options.shardIndex < 0 || options.shardIndex >= options.shardCount)
         return fail("", "shard", fmt::format("shard {}/{} is not a valid slice", options.shardIndex + 1, options.shardCount));
     if (auto fits = checkEstimate(loaded, options); !fits)

@@ -94,6 +94,8 @@ private slots:
     void refusedBeforeTheMaps_data();
     void refusedBeforeTheMaps();
     void suggestedMapResolutionFits();
+    void loadTaskNamesTheFields_data();
+    void loadTaskNamesTheFields();
 };
 
 void TestPlanner::fastEqualsReference_data()
@@ -465,6 +467,57 @@ void TestPlanner::suggestedMapResolutionFits()
     auto tooFine = loadTask(finer);
     QVERIFY(tooFine.has_value());
     QVERIFY(!checkSearchFits(*tooFine, o).has_value());
+}
+
+void TestPlanner::loadTaskNamesTheFields_data()
+{
+    // A task edited in memory (as in the GUI) meets the checks the reader cannot make without the
+    // hand, and those it makes while reading a file: each names its field as the task file does.
+    QTest::addColumn<QString>("change");
+    QTest::addColumn<QString>("place");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("a finger the hand lacks")
+        << "unknown finger" << "hand.fingers[1]"
+        << "expected one of the fingers of planar2d.profile.json (\"left\", \"right\"), found \"pinky\"";
+    QTest::newRow("a finger twice") << "finger twice" << "hand.fingers[1]" << "finger \"left\" is listed twice";
+    QTest::newRow("a contact of an unused finger")
+        << "unused contact" << "problem.grasps[0].contacts[1].finger"
+        << "expected one of the used fingers (hand.fingers: \"left\", \"right\"), found \"middle\"";
+    QTest::newRow("two contacts of a finger") << "contact twice" << "problem.grasps[0].contacts[1].finger"
+                                              << "finger \"left\" has two contacts in this grasp";
+    QTest::newRow("a contact missing") << "contact missing" << "problem.grasps[2].contacts"
+                                       << "expected one contact for each of the 2 used fingers, found 1";
+    QTest::newRow("no grasps") << "no grasps" << "problem.grasps" << "problem 1 needs candidate grasps";
+    QTest::newRow("no start poses") << "no start poses" << "problem.start_poses" << "problem 1 needs at least one start pose";
+}
+
+void TestPlanner::loadTaskNamesTheFields()
+{
+    QFETCH(QString, change);
+    QFETCH(QString, place);
+    QFETCH(QString, message);
+    auto read = readTask(kTasks / "paper_problem1_2d.json");
+    QVERIFY(read.has_value());
+    Task t = *read;
+    if (change == "unknown finger")
+        t.fingers[1] = "pinky";
+    else if (change == "finger twice")
+        t.fingers[1] = "left";
+    else if (change == "unused contact")
+        t.grasps[0].contacts[1].finger = "middle";
+    else if (change == "contact twice")
+        t.grasps[0].contacts[1].finger = "left";
+    else if (change == "contact missing")
+        t.grasps[2].contacts.pop_back();
+    else if (change == "no grasps")
+        t.grasps.clear();
+    else
+        t.startPoses.clear();
+    auto loaded = loadTask(t, "/tasks/edited.json");
+    QVERIFY(!loaded.has_value());
+    QCOMPARE(QString::fromStdString(loaded.error().file), QString("/tasks/edited.json"));
+    QCOMPARE(QString::fromStdString(loaded.error().place), place);
+    QCOMPARE(QString::fromStdString(loaded.error().message), message);
 }
 
 QTEST_APPLESS_MAIN(TestPlanner)
