@@ -5,6 +5,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <fmt/format.h>
 #include <mutex>
 #include <set>
 
@@ -46,6 +47,34 @@ std::string join(const std::vector<std::string>& parts, const std::string& sep)
     return out;
 }
 
+/// "line L, column C" (both from 1) of the byte at offset in text.
+std::string lineColumn(const std::string& text, std::size_t offset)
+{
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+/// The character at text[at] for a message: quoted if printable ASCII, else its byte value;
+/// what a file starting with it probably is.
+std::string firstCharacter(const std::string& text, std::size_t at)
+{
+    const auto c = static_cast<unsigned char>(text[at]);
+    if (c < 0x20 || c >= 0x7F)
+        return fmt::format("the byte 0x{:02X} (a binary file?)", c);
+    std::string found = "'" + std::string(1, static_cast<char>(c)) + "'";
+    if (c == '{' || c == '[')
+        found += " (a JSON file?)";
+    return found;
+}
+
 void indexElements(const TiXmlElement* robot, UrdfDocument& doc)
 {
     for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
@@ -80,11 +109,25 @@ Expected<UrdfDocument> parseUrdf(const std::string& text, const std::string& fil
 {
     UrdfDocument doc;
 
+    // tinyxml takes text that does not start with '<' for an empty document ("Error document
+    // empty" at line 0, column 0): say what the file is instead.
+    std::size_t start = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
+    start = text.find_first_not_of(" \t\r\n", start);
+    if (start == std::string::npos)
+        return fail(file, "", text.empty() ? "the URDF file is empty; expected XML with a <robot> element"
+                                           : "the URDF file holds only white space; expected XML with a <robot> element");
+    if (text[start] != '<')
+        return fail(file, lineColumn(text, start),
+                    "not XML, so not a URDF: expected '<' (a URDF is XML with a <robot> element), found "
+                        + firstCharacter(text, start));
+
     // tinyxml first: it says where malformed XML breaks, which urdfdom does not pass on.
     TiXmlDocument xml;
     xml.Parse(text.c_str());
     if (xml.Error())
-        return fail(file, "line " + std::to_string(xml.ErrorRow()) + ", column " + std::to_string(xml.ErrorCol()),
+        return fail(file,
+                    xml.ErrorRow() > 0 ? "line " + std::to_string(xml.ErrorRow()) + ", column " + std::to_string(xml.ErrorCol())
+                                       : std::string(),
                     std::string("malformed XML: ") + xml.ErrorDesc());
     const TiXmlElement* robot = xml.FirstChildElement("robot");
     if (!robot)
