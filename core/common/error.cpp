@@ -1,5 +1,7 @@
 #include "core/common/error.h"
 
+#include <algorithm>
+
 namespace dexplan {
 
 std::string Error::toString() const
@@ -26,6 +28,18 @@ Error Error::within(const std::string& outerPlace) const
     else
         e.place = outerPlace + "." + e.place;
     return e;
+}
+
+std::string textPosition(const std::string& text, std::size_t offset)
+{
+    offset = std::min(offset, text.size());
+    std::size_t line = 1, lineStart = 0;
+    for (std::size_t i = 0; i < offset; ++i)
+        if (text[i] == '\n') {
+            ++line;
+            lineStart = i + 1;
+        }
+    return "line " + std::to_string(line) + ", column " + std::to_string(offset - lineStart + 1);
 }
 
 } // namespace dexplan

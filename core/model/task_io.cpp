@@ -1,5 +1,6 @@
 #include "core/model/task_io.h"
 
+#include "core/common/json_document.h"
 #include "core/common/json_writer.h"
 
 #include <nlohmann/json.hpp>
@@ -13,7 +14,6 @@
 #include <fstream>
 #include <map>
 #include <numbers>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <system_error>
@@ -63,150 +63,6 @@ double parseDouble(const std::string& s)
     std::from_chars(s.data(), s.data() + s.size(), v);
     return v;
 }
-
-// ---------------------------------------------------------------------------------------------
-// Parsing: a SAX handler that builds the document, knows the field path of every value, refuses
-// duplicate keys and numbers out of range, and keeps nlohmann's position of a syntax error.
-
-class Builder final : public nlohmann::json_sax<Json> {
-public:
-    explicit Builder(const std::string& text) : m_text(text) {}
-
-    Json root;
-    std::optional<Error> error; // place and message; the file is added by the caller
-
-    bool null() override { return add(Json(nullptr)); }
-    bool boolean(bool v) override { return add(Json(v)); }
-    bool number_integer(number_integer_t v) override { return add(Json(v)); }
-    bool number_unsigned(number_unsigned_t v) override { return add(Json(v)); }
-    bool number_float(number_float_t v, const string_t&) override { return add(Json(v)); }
-    bool string(string_t& v) override { return add(Json(std::move(v))); }
-    bool binary(binary_t&) override { return add(Json(nullptr)); }
-
-    bool start_object(std::size_t) override
-    {
-        if (tooDeep())
-            return false;
-        const std::string path = nextPath();
-        Json* j = add(Json::object()) ? m_last : nullptr;
-        m_stack.push_back({j, false, path, {}});
-        return j != nullptr;
-    }
-    bool key(string_t& k) override
-    {
-        Frame& f = m_stack.back();
-        if (f.value->contains(k)) {
-            error = Error{"", join(f.path, k), "duplicate field (a field may appear once in an object)"};
-            return false;
-        }
-        f.key = k;
-        return true;
-    }
-    bool end_object() override
-    {
-        m_stack.pop_back();
-        return true;
-    }
-    bool start_array(std::size_t) override
-    {
-        if (tooDeep())
-            return false;
-        const std::string path = nextPath();
-        Json* j = add(Json::array()) ? m_last : nullptr;
-        m_stack.push_back({j, true, path, {}});
-        return j != nullptr;
-    }
-    bool end_array() override
-    {
-        m_stack.pop_back();
-        return true;
-    }
-
-    bool parse_error(std::size_t position, const std::string& lastToken, const nlohmann::detail::exception& ex) override
-    {
-        if (error)
-            return false;
-        if (ex.id == 406) {
-            // nlohmann reports a number that does not fit a double (1e999) as "number overflow".
-            error = Error{"", nextPath(),
-                          "expected a finite number, found " + lastToken + " (out of range, at "
-                              + textPosition(m_text, position > 0 ? position - 1 : 0) + ")"};
-            return false;
-        }
-        std::string what = ex.what();
-        std::string place = textPosition(m_text, position > 0 ? position - 1 : 0);
-        static const std::regex at(R"(at line ([0-9]+), column ([0-9]+): )");
-        std::smatch m;
-        if (std::regex_search(what, m, at)) {
-            place = "line " + m[1].str() + ", column " + m[2].str();
-            what = m.suffix().str();
-        }
-        static const std::regex parsing(R"(^syntax error while parsing ([a-z ]+) - )");
-        if (std::regex_search(what, m, parsing))
-            what = "JSON syntax error in " + m[1].str() + ": " + m.suffix().str();
-        else
-            what = "JSON syntax error: " + what;
-        // Hints for the two mistakes people make most in hand-written JSON.
-        if (what.find("unexpected string literal") != std::string::npos)
-            what += " (is a comma missing before it?)";
-        if (what.find("invalid literal") != std::string::npos && !lastToken.empty()
-            && (lastToken.back() == 'N' || lastToken.back() == 'I'))
-            what += " (JSON has no NaN or Infinity: numbers must be finite)";
-        error = Error{"", place, what};
-        return false;
-    }
-
-private:
-    struct Frame {
-        Json* value;
-        bool array;
-        std::string path;
-        std::string key;
-    };
-
-    // Every open value keeps its field path, which grows with the depth: without a limit, a file
-    // of 100,000 brackets (200 KB) would need gigabytes. A task nests 7 levels at most.
-    static constexpr std::size_t kMaxDepth = 64;
-
-    bool tooDeep()
-    {
-        if (m_stack.size() < kMaxDepth)
-            return false;
-        error = Error{"", m_stack.size() > 1 ? m_stack[1].path : std::string(),
-                      "values nested more than " + std::to_string(kMaxDepth) + " levels deep; a task file needs 7 at most"};
-        return true;
-    }
-
-    std::string nextPath() const
-    {
-        if (m_stack.empty())
-            return "";
-        const Frame& f = m_stack.back();
-        return f.array ? index(f.path, f.value->size()) : join(f.path, f.key);
-    }
-
-    bool add(Json v)
-    {
-        if (m_stack.empty()) {
-            root = std::move(v);
-            m_last = &root;
-            return true;
-        }
-        Frame& f = m_stack.back();
-        if (f.array) {
-            f.value->push_back(std::move(v));
-            m_last = &f.value->back();
-        } else {
-            (*f.value)[f.key] = std::move(v);
-            m_last = &(*f.value)[f.key];
-        }
-        return true;
-    }
-
-    const std::string& m_text;
-    std::vector<Frame> m_stack;
-    Json* m_last = nullptr;
-};
 
 // ---------------------------------------------------------------------------------------------
 // Reading the document: the first error wins; readers return a default after an error.
@@ -1153,18 +1009,6 @@ std::array<std::string, 3> formatRotationDegrees(const Mat3& R)
     return {formatNumber(deg.x()), formatNumber(deg.y()), formatNumber(deg.z())};
 }
 
-std::string textPosition(const std::string& text, std::size_t offset)
-{
-    offset = std::min(offset, text.size());
-    std::size_t line = 1, lineStart = 0;
-    for (std::size_t i = 0; i < offset; ++i)
-        if (text[i] == '\n') {
-            ++line;
-            lineStart = i + 1;
-        }
-    return "line " + std::to_string(line) + ", column " + std::to_string(offset - lineStart + 1);
-}
-
 Expected<Task> parseTask(const std::string& json, const fs::path& fileForPaths)
 {
     Ctx c;
@@ -1173,14 +1017,13 @@ Expected<Task> parseTask(const std::string& json, const fs::path& fileForPaths)
     const fs::path absolute = fileForPaths.empty() ? fs::current_path(ec) / "task.json" : fs::absolute(fileForPaths, ec);
     c.folder = absolute.lexically_normal().parent_path();
 
-    Builder builder(json);
-    const bool parsed = Json::sax_parse(json, &builder, nlohmann::detail::input_format_t::json, true, false);
-    if (!parsed || builder.error) {
-        Error e = builder.error.value_or(Error{"", "", "JSON syntax error"});
+    auto parsed = detail::parseJsonDocument(json, {"a task file", 7});
+    if (!parsed) {
+        Error e = parsed.error();
         e.file = c.file;
         return std::unexpected(e);
     }
-    const Json& root = builder.root;
+    const Json& root = *parsed;
     if (!root.is_object())
         return fail(c.file, "", "expected a JSON object at the top level, found " + describe(root));
 

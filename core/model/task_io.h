@@ -29,7 +29,4 @@ std::string formatDegrees(double rad);
 /// rotationFromRpy(degToRad(...)); 17 significant digits where none does (e.g. at gimbal lock).
 std::array<std::string, 3> formatRotationDegrees(const Mat3& R);
 
-/// "line L, column C" (both from 1) of the byte at offset in text.
-std::string textPosition(const std::string& text, std::size_t offset);
-
 } // namespace dexplan
