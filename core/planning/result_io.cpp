@@ -1,5 +1,6 @@
 #include "core/planning/result_io.h"
 
+#include "core/common/json_document.h"
 #include "core/common/json_writer.h"
 #include "core/planning/planner_internal.h"
 
@@ -9,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -16,7 +19,7 @@ namespace dexplan {
 
 namespace {
 
-using nlohmann::json;
+using json = nlohmann::ordered_json;
 
 constexpr const char* kFormat = "dexplan-result";
 constexpr int kVersion = 1;
@@ -73,128 +76,231 @@ void parts(JsonWriter& w, std::string_view key, const PenaltyParts& p)
 
 // ---- reading ----
 
+std::string join(const std::string& place, const std::string& key)
+{
+    return place.empty() ? key : place + "." + key;
+}
+
+std::string at(const std::string& place, std::size_t i)
+{
+    return place + "[" + std::to_string(i) + "]";
+}
+
+/// What a value is, for messages: "the string \"x\"", "an array of 2 values", "true", "3.5".
+std::string describe(const json& j)
+{
+    switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return j.get<bool>() ? "true" : "false";
+    case json::value_t::number_integer: return std::to_string(j.get<long long>());
+    case json::value_t::number_unsigned: return std::to_string(j.get<unsigned long long>());
+    case json::value_t::number_float: return fmt::format("{}", j.get<double>());
+    case json::value_t::string: {
+        std::string text = j.get<std::string>();
+        if (text.size() > 40)
+            text = text.substr(0, 37) + "...";
+        std::string quoted;
+        JsonWriter::appendString(quoted, text);
+        return "the string " + quoted;
+    }
+    case json::value_t::object: return "an object";
+    case json::value_t::array:
+        return j.empty() ? "an empty array" : "an array of " + std::to_string(j.size()) + (j.size() == 1 ? " value" : " values");
+    default: return "an unsupported value";
+    }
+}
+
+/// Reads the fields of a result document; the first error wins, and readers return a default
+/// after it. Places are field paths such as `start_poses[3].position[1]`.
 struct Reader {
-    std::string file;
-    std::string error;
+    std::optional<Error> error;
 
     bool failAt(const std::string& place, const std::string& message)
     {
-        if (error.empty())
-            error = place + ": " + message;
+        if (!error)
+            error = Error{"", place, message};
         return false;
     }
+    bool failFound(const std::string& place, const std::string& expected, const json& found)
+    {
+        return failAt(place, "expected " + expected + ", found " + describe(found));
+    }
+    /// j[key] of the object j (at place), or null after an error.
     const json* field(const json& j, const std::string& key, const std::string& place)
     {
-        if (!j.is_object() || !j.contains(key)) {
-            failAt(place + "." + key, "missing");
+        if (!j.is_object()) {
+            failFound(place, "an object", j);
             return nullptr;
         }
-        return &j.at(key);
+        const auto it = j.find(key);
+        if (it == j.end()) {
+            failAt(join(place, key), "required field is missing");
+            return nullptr;
+        }
+        return &*it;
     }
-    double number(const json& j, const std::string& key, const std::string& place, double fallback = 0.0)
+    /// A number, or infinity for null (a value that was not finite when written).
+    double numberValue(const json& v, const std::string& place)
+    {
+        if (v.is_null())
+            return std::numeric_limits<double>::infinity();
+        if (!v.is_number())
+            return failFound(place, "a number", v), 0.0;
+        return v.get<double>();
+    }
+    double number(const json& j, const std::string& key, const std::string& place)
     {
         const json* v = field(j, key, place);
-        if (!v)
-            return fallback;
-        if (v->is_null())
-            return std::numeric_limits<double>::infinity();
-        if (!v->is_number()) {
-            failAt(place + "." + key, "expected a number");
-            return fallback;
-        }
-        return v->get<double>();
+        return v ? numberValue(*v, join(place, key)) : 0.0;
+    }
+    long long integerValue(const json& v, const std::string& place, long long lo, long long hi)
+    {
+        if (!v.is_number_integer())
+            return failFound(place, "an integer", v), 0;
+        if (v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(hi))
+            return failAt(place, fmt::format("expected an integer from {} to {}, found {}", lo, hi, v.get<unsigned long long>())),
+                   0;
+        const long long n = v.get<long long>();
+        if (n < lo || n > hi)
+            return failAt(place, fmt::format("expected an integer from {} to {}, found {}", lo, hi, n)), 0;
+        return n;
     }
     int integer(const json& j, const std::string& key, const std::string& place)
     {
         const json* v = field(j, key, place);
-        if (!v || !v->is_number_integer())
-            return v ? (failAt(place + "." + key, "expected an integer"), 0) : 0;
-        return v->get<int>();
+        constexpr long long lo = std::numeric_limits<int>::min(), hi = std::numeric_limits<int>::max();
+        return v ? static_cast<int>(integerValue(*v, join(place, key), lo, hi)) : 0;
     }
     long long integer64(const json& j, const std::string& key, const std::string& place)
     {
         const json* v = field(j, key, place);
-        if (!v || !v->is_number_integer())
-            return v ? (failAt(place + "." + key, "expected an integer"), 0) : 0;
-        return v->get<long long>();
+        constexpr long long lo = std::numeric_limits<long long>::min(), hi = std::numeric_limits<long long>::max();
+        return v ? integerValue(*v, join(place, key), lo, hi) : 0;
+    }
+    std::string textValue(const json& v, const std::string& place)
+    {
+        if (!v.is_string())
+            return failFound(place, "a string", v), std::string();
+        return v.get<std::string>();
     }
     std::string text(const json& j, const std::string& key, const std::string& place)
     {
         const json* v = field(j, key, place);
-        if (!v || !v->is_string())
-            return v ? (failAt(place + "." + key, "expected a string"), std::string()) : std::string();
-        return v->get<std::string>();
+        return v ? textValue(*v, join(place, key)) : std::string();
     }
     bool flag(const json& j, const std::string& key, const std::string& place)
     {
         const json* v = field(j, key, place);
-        if (!v || !v->is_boolean())
-            return v ? (failAt(place + "." + key, "expected true or false"), false) : false;
+        if (!v)
+            return false;
+        if (!v->is_boolean())
+            return failFound(join(place, key), "true or false", *v);
         return v->get<bool>();
+    }
+    /// j[key] as an array (of n values if n >= 0), or null after an error.
+    const json* array(const json& j, const std::string& key, const std::string& place, int n, const std::string& expected)
+    {
+        const json* v = field(j, key, place);
+        if (!v)
+            return nullptr;
+        if (!v->is_array() || (n >= 0 && v->size() != static_cast<std::size_t>(n))) {
+            failFound(join(place, key), expected, *v);
+            return nullptr;
+        }
+        return v;
     }
     Vec3 vec3(const json& j, const std::string& key, const std::string& place)
     {
-        const json* v = field(j, key, place);
-        if (!v || !v->is_array() || v->size() != 3 || !(*v)[0].is_number() || !(*v)[1].is_number() || !(*v)[2].is_number()) {
-            if (v)
-                failAt(place + "." + key, "expected an array of 3 numbers");
-            return Vec3::Zero();
-        }
-        return Vec3((*v)[0].get<double>(), (*v)[1].get<double>(), (*v)[2].get<double>());
+        Vec3 out = Vec3::Zero();
+        if (const json* v = array(j, key, place, 3, "an array of 3 numbers"))
+            for (std::size_t i = 0; i < 3; ++i)
+                out[static_cast<Eigen::Index>(i)] = numberValue((*v)[i], at(join(place, key), i));
+        return out;
+    }
+    std::array<int, 3> indices3(const json& j, const std::string& key, const std::string& place)
+    {
+        std::array<int, 3> out{0, 0, 0};
+        if (const json* v = array(j, key, place, 3, "an array of 3 integers"))
+            for (std::size_t i = 0; i < 3; ++i)
+                out[i] = static_cast<int>(integerValue((*v)[i], at(join(place, key), i), 0, std::numeric_limits<int>::max()));
+        return out;
     }
     Eigen::VectorXd vecN(const json& j, const std::string& key, const std::string& place)
     {
-        const json* v = field(j, key, place);
-        if (!v || !v->is_array())
-            return v ? (failAt(place + "." + key, "expected an array of numbers"), Eigen::VectorXd()) : Eigen::VectorXd();
+        const json* v = array(j, key, place, -1, "an array of numbers");
+        if (!v)
+            return {};
         Eigen::VectorXd out(static_cast<Eigen::Index>(v->size()));
-        for (std::size_t i = 0; i < v->size(); ++i) {
-            if (!(*v)[i].is_number())
-                return failAt(place + "." + key, "expected an array of numbers"), Eigen::VectorXd();
-            out[static_cast<Eigen::Index>(i)] = (*v)[i].get<double>();
-        }
+        for (std::size_t i = 0; i < v->size(); ++i)
+            out[static_cast<Eigen::Index>(i)] = numberValue((*v)[i], at(join(place, key), i));
         return out;
     }
     Mat3 mat3(const json& j, const std::string& key, const std::string& place)
     {
-        const json* v = field(j, key, place);
         Mat3 R = Mat3::Identity();
-        if (!v || !v->is_array() || v->size() != 3)
-            return v ? (failAt(place + "." + key, "expected 3 rows of 3 numbers"), R) : R;
-        for (int r = 0; r < 3; ++r) {
-            const json& row = (*v)[static_cast<std::size_t>(r)];
-            if (!row.is_array() || row.size() != 3)
-                return failAt(place + "." + key, "expected 3 rows of 3 numbers"), R;
-            for (int c = 0; c < 3; ++c) {
-                if (!row[static_cast<std::size_t>(c)].is_number())
-                    return failAt(place + "." + key, "expected 3 rows of 3 numbers"), R;
-                R(r, c) = row[static_cast<std::size_t>(c)].get<double>();
+        const json* v = array(j, key, place, 3, "3 rows of 3 numbers");
+        if (!v)
+            return R;
+        for (std::size_t r = 0; r < 3; ++r) {
+            const json& row = (*v)[r];
+            const std::string rowPlace = at(join(place, key), r);
+            if (!row.is_array() || row.size() != 3) {
+                failFound(rowPlace, "a row of 3 numbers", row);
+                return R;
             }
+            for (std::size_t c = 0; c < 3; ++c)
+                R(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = numberValue(row[c], at(rowPlace, c));
         }
         return R;
     }
     PenaltyParts penalty(const json& j, const std::string& key, const std::string& place)
     {
-        const json* v = field(j, key, place);
         PenaltyParts p;
+        const json* v = field(j, key, place);
         if (!v)
             return p;
-        const std::string at = place + "." + key;
-        p.q = number(*v, "q", at);
-        p.a = number(*v, "a", at);
-        p.fc = number(*v, "fc", at);
-        p.tau = number(*v, "tau", at);
+        const std::string within = join(place, key);
+        p.q = number(*v, "q", within);
+        p.a = number(*v, "a", within);
+        p.fc = number(*v, "fc", within);
+        p.tau = number(*v, "tau", within);
         return p;
     }
     Rejection rejection(const json& j, const std::string& key, const std::string& place)
     {
-        const std::string id = text(j, key, place);
-        for (int r = 0; r < kRejectionCount; ++r)
-            if (id == rejectionId(static_cast<Rejection>(r)))
+        const json* v = field(j, key, place);
+        if (!v)
+            return Rejection::None;
+        std::string ids;
+        for (int r = 0; r < kRejectionCount; ++r) {
+            if (v->is_string() && v->get<std::string>() == rejectionId(static_cast<Rejection>(r)))
                 return static_cast<Rejection>(r);
-        if (error.empty())
-            failAt(place + "." + key, "unknown rejection '" + id + "'");
+            ids += fmt::format("{}\"{}\"", r == 0 ? "" : ", ", rejectionId(static_cast<Rejection>(r)));
+        }
+        failFound(join(place, key), "one of " + ids, *v);
         return Rejection::None;
+    }
+    PoseSet poseSet(const json& j, const std::string& key, const std::string& place)
+    {
+        const json* v = field(j, key, place);
+        if (!v)
+            return PoseSet::X;
+        std::string ids;
+        for (PoseSet s : {PoseSet::X, PoseSet::XReach, PoseSet::XFeas, PoseSet::XFinal}) {
+            if (v->is_string() && v->get<std::string>() == poseSetId(s))
+                return s;
+            ids += fmt::format("{}\"{}\"", ids.empty() ? "" : ", ", poseSetId(s));
+        }
+        failFound(join(place, key), "one of " + ids, *v);
+        return PoseSet::X;
+    }
+    std::vector<std::string> texts(const json& j, const std::string& key, const std::string& place)
+    {
+        std::vector<std::string> out;
+        if (const json* v = array(j, key, place, -1, "an array of strings"))
+            for (std::size_t i = 0; i < v->size(); ++i)
+                out.push_back(textValue((*v)[i], at(join(place, key), i)));
+        return out;
     }
 };
 
@@ -333,36 +439,23 @@ std::string resultToJson(const PlanResult& r, bool includeTimings)
 }
 
 namespace {
-Expected<PlanResult> parseResultJson(const json& j, const std::string& fileForErrors);
-}
 
-Expected<PlanResult> parseResult(const std::string& text, const std::string& fileForErrors)
+/// The result in a parsed document; errors name no file.
+Expected<PlanResult> readResultDocument(const json& j)
 {
-    json j;
-    try {
-        j = json::parse(text);
-    } catch (const json::parse_error& e) {
-        return fail(fileForErrors, "", std::string("not valid JSON: ") + e.what());
-    } catch (const json::exception& e) {
-        return fail(fileForErrors, "", std::string("not a usable JSON value: ") + e.what());
-    }
-    try {
-        return parseResultJson(j, fileForErrors);
-    } catch (const json::exception& e) {
-        // A value of the wrong type deep inside (the field checks cover the common ones).
-        return fail(fileForErrors, "", std::string("a value has the wrong type: ") + e.what());
-    }
-}
-
-namespace {
-
-Expected<PlanResult> parseResultJson(const json& j, const std::string& fileForErrors)
-{
-    Reader in{fileForErrors, {}};
-    if (!j.is_object() || !j.contains("format") || j["format"] != kFormat)
-        return fail(fileForErrors, "format", std::string("expected \"") + kFormat + "\"");
-    if (in.integer(j, "version", "") != kVersion)
-        return fail(fileForErrors, "version", "expected " + std::to_string(kVersion));
+    if (!j.is_object())
+        return fail("", "", "expected a JSON object at the top level, found " + describe(j));
+    Reader in;
+    const std::string format = in.text(j, "format", "");
+    if (in.error)
+        return std::unexpected(*in.error);
+    if (format != kFormat)
+        return fail("", "format", fmt::format("expected \"{}\", found {}", kFormat, describe(j["format"])));
+    const int version = in.integer(j, "version", "");
+    if (in.error)
+        return std::unexpected(*in.error);
+    if (version != kVersion)
+        return fail("", "version", fmt::format("this file is version {}; this reader reads version {}", version, kVersion));
     PlanResult r;
     r.problem = in.integer(j, "problem", "");
     r.partial = in.flag(j, "partial", "");
@@ -378,9 +471,7 @@ Expected<PlanResult> parseResultJson(const json& j, const std::string& fileForEr
         r.forceModel = in.text(*p, "force_model", "parameters");
         r.viaPoints = in.integer(*p, "via_points", "parameters");
         r.topK = in.integer(*p, "top_k", "parameters");
-        if (const json* f = in.field(*p, "fingers", "parameters"); f && f->is_array())
-            for (const json& name : *f)
-                r.fingers.push_back(name.is_string() ? name.get<std::string>() : std::string());
+        r.fingers = in.texts(*p, "fingers", "parameters");
     }
     r.maxQuality = in.number(j, "max_quality", "");
     r.bestPose = in.integer(j, "best_pose", "");
@@ -388,68 +479,64 @@ Expected<PlanResult> parseResultJson(const json& j, const std::string& fileForEr
         r.evaluations = in.integer64(*c, "evaluations", "counts");
         r.ikSolves = in.integer64(*c, "ik_solves", "counts");
         if (const json* b = in.field(*c, "by_reason", "counts"))
-            for (int k = 0; k < kRejectionCount; ++k)
-                if (b->contains(rejectionId(static_cast<Rejection>(k))))
-                    r.rejections[static_cast<std::size_t>(k)] = (*b)[rejectionId(static_cast<Rejection>(k))].get<long long>();
+            for (int k = 0; k < kRejectionCount; ++k) {
+                const char* id = rejectionId(static_cast<Rejection>(k));
+                if (b->is_object() && b->contains(id))
+                    r.rejections[static_cast<std::size_t>(k)] = in.integer64(*b, id, "counts.by_reason");
+            }
     }
     if (j.contains("run")) {
         r.elapsedSeconds = in.number(j["run"], "elapsed_s", "run");
         r.threads = in.integer(j["run"], "threads", "run");
         r.qualityEvaluations = in.integer64(j["run"], "quality_evaluations", "run");
     }
-    if (j.contains("warnings") && j["warnings"].is_array())
-        for (const json& w : j["warnings"])
-            r.warnings.push_back(w.is_string() ? w.get<std::string>() : std::string());
+    if (j.contains("warnings"))
+        r.warnings = in.texts(j, "warnings", "");
 
-    const json* poses = in.field(j, "start_poses", "");
-    if (poses && poses->is_array()) {
-        for (std::size_t i = 0; i < poses->size(); ++i) {
+    if (const json* poses = in.array(j, "start_poses", "", -1, "an array of start poses")) {
+        for (std::size_t i = 0; i < poses->size() && !in.error; ++i) {
             const json& o = (*poses)[i];
-            const std::string at = "start_poses[" + std::to_string(i) + "]";
+            const std::string place = at("start_poses", i);
             StartPoseResult p;
-            p.index = in.integer(o, "index", at);
-            p.position = in.vec3(o, "position", at);
+            p.index = in.integer(o, "index", place);
+            p.position = in.vec3(o, "position", place);
             p.X_HO = Pose::Identity();
-            p.X_HO.linear() = in.mat3(o, "rotation", at);
+            p.X_HO.linear() = in.mat3(o, "rotation", place);
             p.X_HO.translation() = p.position;
             p.rpy = rpyFromRotation(p.X_HO.linear());
-            if (o.contains("grid_index"))
-                p.gridIndex = o["grid_index"].get<std::array<int, 3>>();
-            if (o.contains("orientation_index"))
-                p.orientationIndex = o["orientation_index"].get<std::array<int, 3>>();
-            p.evaluated = in.flag(o, "evaluated", at);
-            const std::string set = in.text(o, "set", at);
-            for (PoseSet s : {PoseSet::X, PoseSet::XReach, PoseSet::XFeas, PoseSet::XFinal})
-                if (set == poseSetId(s))
-                    p.set = s;
-            p.bestPenalty = in.number(o, "best_p", at);
-            p.bestCandidate = in.integer(o, "best_candidate", at);
-            p.validCandidates = in.integer(o, "valid_candidates", at);
-            p.evaluatedCandidates = in.integer(o, "evaluated_candidates", at);
-            p.rejection = in.rejection(o, "rejection", at);
-            p.rejectedAtVia = in.integer(o, "rejected_at_via", at);
-            p.detail = in.text(o, "detail", at);
+            if (o.is_object() && o.contains("grid_index"))
+                p.gridIndex = in.indices3(o, "grid_index", place);
+            if (o.is_object() && o.contains("orientation_index"))
+                p.orientationIndex = in.indices3(o, "orientation_index", place);
+            p.evaluated = in.flag(o, "evaluated", place);
+            p.set = in.poseSet(o, "set", place);
+            p.bestPenalty = in.number(o, "best_p", place);
+            p.bestCandidate = in.integer(o, "best_candidate", place);
+            p.validCandidates = in.integer(o, "valid_candidates", place);
+            p.evaluatedCandidates = in.integer(o, "evaluated_candidates", place);
+            p.rejection = in.rejection(o, "rejection", place);
+            p.rejectedAtVia = in.integer(o, "rejected_at_via", place);
+            p.detail = in.text(o, "detail", place);
             r.poses.push_back(std::move(p));
         }
     }
-    const json* cands = in.field(j, "candidates", "");
-    if (cands && cands->is_array()) {
-        for (std::size_t i = 0; i < cands->size(); ++i) {
+    if (const json* cands = in.array(j, "candidates", "", -1, "an array of candidates")) {
+        for (std::size_t i = 0; i < cands->size() && !in.error; ++i) {
             const json& o = (*cands)[i];
-            const std::string at = "candidates[" + std::to_string(i) + "]";
+            const std::string place = at("candidates", i);
             CandidateResult c;
-            c.startPose = in.integer(o, "start_pose", at);
-            c.grasp = in.integer(o, "grasp", at);
-            c.name = in.text(o, "name", at);
-            c.rejection = in.rejection(o, "rejection", at);
-            c.rejectedAtVia = in.integer(o, "rejected_at_via", at);
-            c.detail = in.text(o, "detail", at);
-            c.qualityEpsilon = in.number(o, "quality", at);
-            c.penaltyWithoutFc = in.number(o, "p_without_fc", at);
-            c.parts = in.penalty(o, "parts", at);
-            if (const json* cs = in.field(o, "contacts", at); cs && cs->is_array())
+            c.startPose = in.integer(o, "start_pose", place);
+            c.grasp = in.integer(o, "grasp", place);
+            c.name = in.text(o, "name", place);
+            c.rejection = in.rejection(o, "rejection", place);
+            c.rejectedAtVia = in.integer(o, "rejected_at_via", place);
+            c.detail = in.text(o, "detail", place);
+            c.qualityEpsilon = in.number(o, "quality", place);
+            c.penaltyWithoutFc = in.number(o, "p_without_fc", place);
+            c.parts = in.penalty(o, "parts", place);
+            if (const json* cs = in.array(o, "contacts", place, -1, "an array of contacts"))
                 for (std::size_t k = 0; k < cs->size(); ++k) {
-                    const std::string cat = at + ".contacts[" + std::to_string(k) + "]";
+                    const std::string cat = at(join(place, "contacts"), k);
                     GraspContact gc;
                     gc.finger = in.integer((*cs)[k], "finger_index", cat);
                     gc.shellIndex = in.integer((*cs)[k], "shell_index", cat);
@@ -457,58 +544,78 @@ Expected<PlanResult> parseResultJson(const json& j, const std::string& fileForEr
                     gc.n_O = in.vec3((*cs)[k], "normal", cat);
                     c.contacts.push_back(gc);
                 }
-            if (const json* vs = in.field(o, "via", at); vs && vs->is_array())
+            if (const json* vs = in.array(o, "via", place, -1, "an array of via points"))
                 for (std::size_t k = 0; k < vs->size(); ++k) {
-                    const std::string vat = at + ".via[" + std::to_string(k) + "]";
+                    const std::string vat = at(join(place, "via"), k);
                     const json& vo = (*vs)[k];
                     ViaPointResult v;
                     v.X_HO = Pose::Identity();
                     v.X_HO.translation() = in.vec3(vo, "position", vat);
                     v.X_HO.linear() = in.mat3(vo, "rotation", vat);
                     v.parts = in.penalty(vo, "parts", vat);
-                    if (const json* fs = in.field(vo, "fingers", vat); fs && fs->is_array())
+                    if (const json* fs = in.array(vo, "fingers", vat, -1, "an array of finger states"))
                         for (std::size_t f = 0; f < fs->size(); ++f) {
-                            const std::string fat = vat + ".fingers[" + std::to_string(f) + "]";
-                            FingerState s;
-                            s.q = in.vecN((*fs)[f], "q", fat);
-                            s.contact_H = in.vec3((*fs)[f], "contact", fat);
-                            s.force_H = in.vec3((*fs)[f], "force", fat);
-                            s.tau = in.vecN((*fs)[f], "tau", fat);
-                            s.beta = in.number((*fs)[f], "beta", fat);
-                            v.fingers.push_back(std::move(s));
+                            const std::string fat = at(join(vat, "fingers"), f);
+                            FingerState st;
+                            st.q = in.vecN((*fs)[f], "q", fat);
+                            st.contact_H = in.vec3((*fs)[f], "contact", fat);
+                            st.force_H = in.vec3((*fs)[f], "force", fat);
+                            st.tau = in.vecN((*fs)[f], "tau", fat);
+                            st.beta = in.number((*fs)[f], "beta", fat);
+                            v.fingers.push_back(std::move(st));
                         }
                     c.via.push_back(std::move(v));
                 }
             r.candidates.push_back(std::move(c));
         }
     }
-    if (!in.error.empty()) {
-        const auto colon = in.error.find(": ");
-        std::string place = in.error.substr(0, colon);
-        if (!place.empty() && place.front() == '.')
-            place.erase(0, 1);
-        return fail(fileForErrors, place, in.error.substr(colon + 2));
-    }
+    if (in.error)
+        return std::unexpected(*in.error);
     // Indices must point into the file's own lists.
     const auto poseCount = static_cast<int>(r.poses.size()), candidates = static_cast<int>(r.candidates.size());
     if (r.bestPose < -1 || r.bestPose >= poseCount)
-        return fail(fileForErrors, "best_pose", fmt::format("expected -1 or an index below {}, found {}", poseCount, r.bestPose));
+        return fail("", "best_pose", fmt::format("expected -1 or an index below {}, found {}", poseCount, r.bestPose));
     for (int i = 0; i < poseCount; ++i) {
         const int b = r.poses[static_cast<std::size_t>(i)].bestCandidate;
         if (b < -1 || b >= candidates)
-            return fail(fileForErrors, fmt::format("start_poses[{}].best_candidate", i),
+            return fail("", fmt::format("start_poses[{}].best_candidate", i),
                         fmt::format("expected -1 or an index below {}, found {}", candidates, b));
     }
     for (int i = 0; i < candidates; ++i) {
         const int p = r.candidates[static_cast<std::size_t>(i)].startPose;
         if (p < 0 || p >= poseCount)
-            return fail(fileForErrors, fmt::format("candidates[{}].start_pose", i),
+            return fail("", fmt::format("candidates[{}].start_pose", i),
                         fmt::format("expected an index below {}, found {}", poseCount, p));
     }
     return r;
 }
 
 } // namespace
+
+Expected<PlanResult> parseResult(const std::string& text, const std::string& fileForErrors)
+{
+    auto named = [&fileForErrors](Error e) {
+        e.file = fileForErrors;
+        return std::unexpected(std::move(e));
+    };
+    if (text.empty())
+        return fail(fileForErrors, "", "result file is empty; expected a JSON object");
+    auto document = detail::parseJsonDocument(text, {"a result file", 8});
+    if (!document)
+        return named(document.error());
+    try {
+        auto result = readResultDocument(*document);
+        if (!result)
+            return named(result.error());
+        return result;
+    } catch (const json::exception& e) {
+        // The reader checks every type it converts: a last line, not a path taken.
+        std::string what = e.what();
+        if (const std::size_t close = what.find("] "); close != std::string::npos)
+            what.erase(0, close + 2);
+        return fail(fileForErrors, "", "unexpected value: " + what);
+    }
+}
 
 Expected<PlanResult> readResult(const std::filesystem::path& file)
 {

@@ -273,28 +273,30 @@ const Case kHandCases[] = {
 
 // Result files, through `dexplan-cli merge -o OUT RESULT` (their reader is parseResult).
 const Case kResultCases[] = {
-    {"reliability/results/empty.json",
-     "{data}/reliability/results/empty.json: not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 1: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"},
+    {"reliability/results/empty.json", "{data}/reliability/results/empty.json: result file is empty; expected a JSON object"},
     {"reliability/results/picture.json",
-     "{data}/reliability/results/picture.json: not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 1: syntax error while parsing value - invalid literal; last read: '\x89""'"},
+     "{data}/reliability/results/picture.json: line 1, column 1: JSON syntax error in value: invalid literal; last read: '\x89""'"},
     {"reliability/results/truncated.json",
-     "{data}/reliability/results/truncated.json: not valid JSON: [json.exception.parse_error.101] parse error at line 37, column 10: syntax error while parsing object key - invalid string: missing closing quote; last read: '\"torqu'; expected string literal"},
-    {"reliability/results/wrong_format.json", "{data}/reliability/results/wrong_format.json: format: expected \"dexplan-result\""},
-    {"reliability/results/newer_version.json", "{data}/reliability/results/newer_version.json: version: expected 1"},
-    {"reliability/results/missing_start_poses.json", "{data}/reliability/results/missing_start_poses.json: start_poses: missing"},
+     "{data}/reliability/results/truncated.json: line 37, column 10: JSON syntax error in object key: invalid string: missing closing quote; last read: '\"torqu'; expected string literal"},
+    {"reliability/results/wrong_format.json",
+     "{data}/reliability/results/wrong_format.json: format: expected \"dexplan-result\", found the string \"dexplan-task\""},
+    {"reliability/results/newer_version.json",
+     "{data}/reliability/results/newer_version.json: version: this file is version 2; this reader reads version 1"},
+    {"reliability/results/missing_start_poses.json",
+     "{data}/reliability/results/missing_start_poses.json: start_poses: required field is missing"},
     {"reliability/results/problem_not_an_integer.json",
-     "{data}/reliability/results/problem_not_an_integer.json: problem: expected an integer"},
+     "{data}/reliability/results/problem_not_an_integer.json: problem: expected an integer, found the string \"one\""},
 };
 
 // Result files the fuzzers found (they live in fuzz/regressions, outside the data folder): the
 // message after "dexplan-cli: FILE: ".
-const std::map<std::string, const char*> kResultBugs = {
+const std::map<std::string, const char*> kFuzzedResults = {
     {"../../fuzz/regressions/result/grid_index_not_an_array.json",
-     "a value has the wrong type: [json.exception.type_error.302] type must be array, but is string"},
+     "start_poses[0].grid_index: expected an array of 3 integers, found the string \"x\""},
     {"../../fuzz/regressions/result/number_overflow.json",
-     "not a usable JSON value: [json.exception.out_of_range.406] number overflow parsing '1e999'"},
+     "max_quality: expected a finite number, found 1e999 (out of range, at line 23, column 21)"},
     {"../../fuzz/regressions/result/reason_count_not_a_number.json",
-     "a value has the wrong type: [json.exception.type_error.302] type must be number, but is string"},
+     "counts.by_reason.valid: expected an integer, found the string \"many\""},
     {"../../fuzz/regressions/result/candidate_start_pose_out_of_range.json",
      "candidates[0].start_pose: expected an index below 2, found 99"},
     {"../../fuzz/regressions/result/best_candidate_out_of_range.json",
@@ -468,10 +470,10 @@ void TestBadInputs::hugeMeshes()
 void TestBadInputs::resultFiles_data()
 {
     QTest::addColumn<QString>("file");
-    QTest::addColumn<QByteArray>("message");  // empty: a known bug, see kResultBugs
+    QTest::addColumn<QByteArray>("message");  // empty: a file the fuzzer found, see kFuzzedResults
     for (const Case& c : kResultCases)
         QTest::newRow(c.file) << QString(c.file) << expected(c.message);
-    for (const auto& [file, bug] : kResultBugs)
+    for (const auto& [file, found] : kFuzzedResults)
         QTest::newRow(file.c_str()) << QString::fromStdString(file) << QByteArray();
 }
 
@@ -483,7 +485,7 @@ void TestBadInputs::resultFiles()
     const QString out = m_dir.filePath("merged.json");
     const CliRun r = runCli({"merge", "-o", out, in});
     if (message.isEmpty())
-        message = "dexplan-cli: " + in.toUtf8() + ": " + QByteArray(kResultBugs.at(file.toStdString())) + "\n";
+        message = "dexplan-cli: " + in.toUtf8() + ": " + QByteArray(kFuzzedResults.at(file.toStdString())) + "\n";
     QVERIFY2(r.exitCode == 2, qPrintable(describe(r)));
     QCOMPARE(r.err, message);
     QVERIFY(!QFile::exists(out));

@@ -13,6 +13,8 @@
 
 #include <QTest>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <fstream>
 #include <thread>
@@ -84,6 +86,8 @@ private slots:
     void deterministicOverThreads();
     void shardsMergeIntoOneRun();
     void resultFileRoundTrip();
+    void resultReaderNamesThePlace_data();
+    void resultReaderNamesThePlace();
     void viaPointsAreInEquilibrium();
     void problem1MatchesThePaper();
     void penaltiesFollowTheEquations();
@@ -203,7 +207,94 @@ void TestPlanner::resultFileRoundTrip()
 
     auto broken = parseResult(R"({"format": "dexplan-result", "version": 1, "problem": "one"})", "bad.json");
     QVERIFY(!broken.has_value());
-    QCOMPARE(QString::fromStdString(broken.error().toString()), QString("bad.json: problem: expected an integer"));
+    QCOMPARE(QString::fromStdString(broken.error().toString()),
+             QString("bad.json: problem: expected an integer, found the string \"one\""));
+}
+
+void TestPlanner::resultReaderNamesThePlace_data()
+{
+    // A result file with one defect; the error names its place (a field path, or the line and
+    // column of a syntax error) and what it found.
+    QTest::addColumn<QString>("path");     // where a value is replaced, e.g. start_poses/1/position/2
+    QTest::addColumn<QString>("value");    // the JSON put there; empty: removed, or the text changed there
+    QTest::addColumn<QString>("expected"); // the error after "bad.json: "
+    QTest::newRow("a string for a number") << "start_poses/1/position/2" << "\"a\""
+                                           << "start_poses[1].position[2]: expected a number, found the string \"a\"";
+    QTest::newRow("a fraction for an index") << "candidates/0/contacts/1/shell_index" << "1.5"
+                                             << "candidates[0].contacts[1].shell_index: expected an integer, found 1.5";
+    QTest::newRow("an index beyond int") << "best_pose" << "4294967296"
+                                         << "best_pose: expected an integer from -2147483648 to 2147483647, found 4294967296";
+    QTest::newRow("an unknown rejection") << "candidates/0/rejection" << "\"bogus\""
+                                          << "candidates[0].rejection: expected one of \"valid\", \"palm-collision\", "
+                                             "\"unreachable\", \"infeasible-normal\", \"finger-collision\", "
+                                             "\"finger-finger-collision\", \"not-force-closure\", \"force-infeasible\", "
+                                             "\"torque-limit\", \"stopped\", found the string \"bogus\"";
+    QTest::newRow("an unknown set") << "start_poses/0/set" << "\"X_all\""
+                                    << "start_poses[0].set: expected one of \"X\", \"X_reach\", \"X_feas\", \"X_final\", "
+                                       "found the string \"X_all\"";
+    QTest::newRow("a number for a finger name") << "parameters/fingers/1" << "7"
+                                                << "parameters.fingers[1]: expected a string, found 7";
+    QTest::newRow("a short rotation row") << "start_poses/0/rotation/1" << "[1, 0]"
+                                          << "start_poses[0].rotation[1]: expected a row of 3 numbers, found an array of 2 values";
+    QTest::newRow("counts not an object") << "counts" << "[]" << "counts: expected an object, found an empty array";
+    QTest::newRow("a missing field") << "start_poses/0/detail" << "" << "start_poses[0].detail: required field is missing";
+    QTest::newRow("a field twice") << "format" << ""
+                                   << "format: duplicate field (a field may appear once in an object)";
+    // {at}: the line and column of the byte marked in the changed text (the comma too many, the
+    // number's last digit).
+    QTest::newRow("a comma too many") << "version" << ""
+                                      << "{at}: JSON syntax error in object key: unexpected ','; expected string literal";
+    QTest::newRow("a number too large") << "max_quality" << ""
+                                        << "max_quality: expected a finite number, found 1e999 (out of range, at {at})";
+}
+
+void TestPlanner::resultReaderNamesThePlace()
+{
+    QFETCH(QString, path);
+    QFETCH(QString, value);
+    QFETCH(QString, expected);
+    static const std::string good = resultToJson(run(prepare(reducedTask("paper_problem1_2d.json")), PlanOptions{}));
+    QVERIFY(parseResult(good, "good.json").has_value());
+    std::string text = good;
+    std::size_t marked = std::string::npos;
+    // The text as the writer lays it out, with one change; the offset of the change.
+    auto replaceFirst = [&text](const std::string& from, const std::string& to) {
+        const std::size_t at = text.find(from);
+        if (at != std::string::npos)
+            text.replace(at, from.size(), to);
+        return at;
+    };
+    if (!value.isEmpty()) {
+        // Follow the path through the document and replace the value at its end.
+        nlohmann::ordered_json doc = nlohmann::ordered_json::parse(good);
+        doc[nlohmann::ordered_json::json_pointer("/" + path.toStdString())] = nlohmann::ordered_json::parse(value.toStdString());
+        text = doc.dump(1);
+    } else if (path == "start_poses/0/detail") {
+        nlohmann::ordered_json doc = nlohmann::ordered_json::parse(good);
+        QCOMPARE(doc["start_poses"][0].erase("detail"), std::size_t(1));
+        text = doc.dump(1);
+    } else if (path == "format") {
+        QVERIFY(replaceFirst("\"format\": \"dexplan-result\",", "\"format\": \"dexplan-result\", \"format\": \"x\",")
+                != std::string::npos);
+    } else if (path == "version") {
+        const std::string version = "\"version\": 1,";
+        const std::size_t at = replaceFirst(version, version + ",");
+        QVERIFY(at != std::string::npos);
+        marked = at + version.size();
+    } else {
+        const std::size_t at = text.find("\"max_quality\": ");
+        QVERIFY(at != std::string::npos);
+        text.replace(at, text.find(',', at) - at, "\"max_quality\": 1e999");
+        marked = text.find("1e999", at) + 4;
+    }
+    if (marked != std::string::npos) {
+        const std::size_t lineStart = text.rfind('\n', marked) + 1; // 0 on the first line
+        const auto line = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(marked), '\n') + 1;
+        expected.replace("{at}", QString("line %1, column %2").arg(line).arg(marked - lineStart + 1));
+    }
+    const auto r = parseResult(text, "bad.json");
+    QVERIFY2(!r.has_value(), text.substr(0, 400).c_str());
+    QCOMPARE(QString::fromStdString(r.error().toString()), "bad.json: " + expected);
 }
 
 void TestPlanner::viaPointsAreInEquilibrium()
