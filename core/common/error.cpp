@@ -1,5 +1,7 @@
 #include "core/common/error.h"
 
+#include "core/common/utf8.h"
+
 #include <algorithm>
 
 namespace dexplan {
@@ -13,7 +15,8 @@ std::string Error::toString() const
             s += ": ";
         }
     }
-    return s + message;
+    // Names and texts quoted from files may hold any bytes: the message stays valid UTF-8.
+    return showInvalidUtf8(s + message);
 }
 
 Error Error::within(const std::string& outerPlace) const

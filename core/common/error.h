@@ -11,7 +11,8 @@ struct Error {
     std::string place;   ///< line, field path, link or joint name; empty if the whole file
     std::string message; ///< what was expected and what was found
 
-    /// "file: place: message", omitting empty parts.
+    /// "file: place: message", omitting empty parts; bytes that are not valid UTF-8 are shown
+    /// as <0xNN>.
     std::string toString() const;
 
     /// The same error with a place prefixed, e.g. a field path one level up.

@@ -1,5 +1,7 @@
 #include "core/common/json_document.h"
 
+#include "core/common/utf8.h"
+
 #include <optional>
 #include <regex>
 #include <vector>
@@ -110,7 +112,8 @@ public:
         if (what.find("invalid literal") != std::string::npos && !lastToken.empty()
             && (lastToken.back() == 'N' || lastToken.back() == 'I'))
             what += " (JSON has no NaN or Infinity: numbers must be finite)";
-        error = Error{"", place, what};
+        // nlohmann quotes what it last read as it was: a byte that is no UTF-8 is shown as <0xNN>.
+        error = Error{"", place, showInvalidUtf8(what)};
         return false;
     }
 

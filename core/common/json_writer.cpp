@@ -1,5 +1,7 @@
 #include "core/common/json_writer.h"
 
+#include "core/common/utf8.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -124,46 +126,13 @@ void JsonWriter::appendNumber(std::string& out, double d)
         out += ".0";
 }
 
-namespace {
-
-/// Length of the valid UTF-8 sequence starting at s[i], or 0 if it is not one.
-std::size_t utf8Length(std::string_view s, std::size_t i)
-{
-    const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-    const unsigned char c = b(i);
-    std::size_t n = 0;
-    unsigned min = 0;
-    unsigned cp = 0;
-    if (c >= 0xC2 && c <= 0xDF) {
-        n = 2, cp = c & 0x1Fu, min = 0x80;
-    } else if (c >= 0xE0 && c <= 0xEF) {
-        n = 3, cp = c & 0x0Fu, min = 0x800;
-    } else if (c >= 0xF0 && c <= 0xF4) {
-        n = 4, cp = c & 0x07u, min = 0x10000;
-    } else {
-        return 0;
-    }
-    if (i + n > s.size())
-        return 0;
-    for (std::size_t k = 1; k < n; ++k) {
-        if ((b(i + k) & 0xC0u) != 0x80u)
-            return 0;
-        cp = (cp << 6) | (b(i + k) & 0x3Fu);
-    }
-    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
-        return 0;
-    return n;
-}
-
-} // namespace
-
 void JsonWriter::appendString(std::string& out, std::string_view s)
 {
     out += '"';
     for (std::size_t i = 0; i < s.size();) {
         const auto c = static_cast<unsigned char>(s[i]);
         if (c >= 0x80) {
-            if (const std::size_t n = utf8Length(s, i)) {
+            if (const std::size_t n = utf8SequenceLength(s, i)) {
                 out.append(s.substr(i, n));
                 i += n;
             } else {

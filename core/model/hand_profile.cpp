@@ -1,5 +1,7 @@
 #include "core/model/hand_profile.h"
 
+#include "core/common/utf8.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -281,7 +283,7 @@ Expected<Json> parseJson(std::string_view text, const std::string& file)
         if (colon != std::string::npos)
             what = what.substr(colon + 2);
         const std::size_t byte = e.byte > 0 ? e.byte - 1 : 0;
-        return fail(file, lineColumn(text, byte), "not valid JSON: " + what);
+        return fail(file, lineColumn(text, byte), "not valid JSON: " + showInvalidUtf8(what));
     } catch (const Json::exception& e) {
         // Number overflow and the like: find the offending literal for the line.
         std::string what = e.what();

@@ -2,6 +2,7 @@
 
 #include "core/common/json_document.h"
 #include "core/common/json_writer.h"
+#include "core/common/utf8.h"
 
 #include <nlohmann/json.hpp>
 
@@ -92,7 +93,7 @@ std::string describe(const Json& j)
     case Json::value_t::string: {
         std::string s = j.get<std::string>();
         if (s.size() > 40)
-            s = s.substr(0, 37) + "...";
+            s = s.substr(0, utf8Prefix(s, 37)) + "...";
         return "the string " + jsonString(s);
     }
     case Json::value_t::object: return "an object";

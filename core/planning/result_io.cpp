@@ -2,6 +2,7 @@
 
 #include "core/common/json_document.h"
 #include "core/common/json_writer.h"
+#include "core/common/utf8.h"
 #include "core/planning/planner_internal.h"
 
 #include <fmt/format.h>
@@ -98,7 +99,7 @@ std::string describe(const json& j)
     case json::value_t::string: {
         std::string text = j.get<std::string>();
         if (text.size() > 40)
-            text = text.substr(0, 37) + "...";
+            text = text.substr(0, utf8Prefix(text, 37)) + "...";
         std::string quoted;
         JsonWriter::appendString(quoted, text);
         return "the string " + quoted;

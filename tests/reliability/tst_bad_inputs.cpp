@@ -9,6 +9,7 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QStringDecoder>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -119,7 +120,9 @@ const Case kTaskCases[] = {
     {"reliability/tasks/grasp_stride_zero.json",
      "{data}/reliability/tasks/grasp_stride_zero.json: problem.grasp_stride: expected an integer from 1 to 1000000, found 0"},
     {"reliability/tasks/invalid_utf8.json",
-     "{data}/reliability/tasks/invalid_utf8.json: line 4, column 15: JSON syntax error in value: invalid string: ill-formed UTF-8 byte; last read: '\"min\xff""'"},
+     "{data}/reliability/tasks/invalid_utf8.json: line 4, column 15: JSON syntax error in value: invalid string: ill-formed UTF-8 byte; last read: '\"min<0xFF>'"},
+    {"reliability/tasks/latin1_mesh_name.json",
+     "{data}/reliability/tasks/latin1_mesh_name.json: line 9, column 52: JSON syntax error in value: invalid string: ill-formed UTF-8 byte; last read: '\"../objects/W<0xFC>'"},
     {"reliability/tasks/map_resolution_zero.json",
      "{data}/reliability/tasks/map_resolution_zero.json: planner.map_resolution: expected a number > 0 m, found 0"},
     {"reliability/tasks/mass_negative.json",
@@ -169,7 +172,7 @@ const Case kTaskCases[] = {
     {"reliability/tasks/profile_outside_folder.json",
      "/nonexistent/hand.profile.json: hand profile not found"},
     {"reliability/tasks/profile_png.json",
-     "{data}/reliability/objects/picture.png: line 1, column 1: not valid JSON: syntax error while parsing value - invalid literal; last read: '\x89""'"},
+     "{data}/reliability/objects/picture.png: line 1, column 1: not valid JSON: syntax error while parsing value - invalid literal; last read: '<0x89>'"},
     {"reliability/tasks/radius_zero.json",
      "{data}/reliability/tasks/radius_zero.json: object.radius: expected a number > 0 m, found 0"},
     {"reliability/tasks/spacing_zero.json",
@@ -275,7 +278,7 @@ const Case kHandCases[] = {
 const Case kResultCases[] = {
     {"reliability/results/empty.json", "{data}/reliability/results/empty.json: result file is empty; expected a JSON object"},
     {"reliability/results/picture.json",
-     "{data}/reliability/results/picture.json: line 1, column 1: JSON syntax error in value: invalid literal; last read: '\x89""'"},
+     "{data}/reliability/results/picture.json: line 1, column 1: JSON syntax error in value: invalid literal; last read: '<0x89>'"},
     {"reliability/results/truncated.json",
      "{data}/reliability/results/truncated.json: line 37, column 10: JSON syntax error in object key: invalid string: missing closing quote; last read: '\"torqu'; expected string literal"},
     {"reliability/results/wrong_format.json",
@@ -309,7 +312,8 @@ const std::set<QString> kValid = {"tasks/valid_minimal.json", "tasks/closed_mesh
                                   // A UTF-8 byte order mark is tolerated.
                                   "reliability/tasks/utf8_bom.json"};
 
-/// What stderr must be: bytes, since some messages quote the invalid bytes they found.
+/// What stderr must be, as bytes: the messages that quote bytes which are not UTF-8 (a Latin-1
+/// name, a binary file) show them as <0xNN>, so that every message is valid UTF-8.
 QByteArray expected(const char* message)
 {
     return "dexplan-cli: " + QByteArray(message).replace("{data}", kData.toUtf8()) + "\n";
@@ -329,6 +333,13 @@ QByteArray minimalTaskWith(const QString& profile, const QJsonObject& object = {
     if (!object.isEmpty())
         task["object"] = object;
     return QJsonDocument(task).toJson();
+}
+
+bool isUtf8(const QByteArray& bytes)
+{
+    QStringDecoder decoder(QStringDecoder::Utf8);
+    [[maybe_unused]] const QString text = decoder(bytes);
+    return !decoder.hasError();
 }
 
 QString describe(const CliRun& r)
@@ -384,6 +395,7 @@ void TestBadInputs::taskFiles()
     QVERIFY2(r.exitCode == 2, qPrintable(describe(r)));
     QCOMPARE(r.out, QByteArray());
     QCOMPARE(r.err, message);
+    QVERIFY(isUtf8(r.err));
 }
 
 void TestBadInputs::handFiles_data()
@@ -408,6 +420,7 @@ void TestBadInputs::handFiles()
     QVERIFY2(r.exitCode == 2, qPrintable(describe(r)));
     QCOMPARE(r.out, QByteArray());
     QCOMPARE(r.err, message);
+    QVERIFY(isUtf8(r.err));
 }
 
 void TestBadInputs::hugeMeshes_data()
@@ -488,6 +501,7 @@ void TestBadInputs::resultFiles()
         message = "dexplan-cli: " + in.toUtf8() + ": " + QByteArray(kFuzzedResults.at(file.toStdString())) + "\n";
     QVERIFY2(r.exitCode == 2, qPrintable(describe(r)));
     QCOMPARE(r.err, message);
+    QVERIFY(isUtf8(r.err));
     QVERIFY(!QFile::exists(out));
 }
 
