@@ -897,7 +897,10 @@ PlanEstimate estimatePlan(const LoadedTask& loaded, const PlanOptions& options, 
     e.viaPoints = task.viaPoints;
     const double fingers = static_cast<double>(loaded.fingers.size());
     const bool enumerate = task.enumerateGrasps || task.grasps.empty();
-    const double points = static_cast<double>(loaded.object->shell().size() / static_cast<std::size_t>(std::max(1, task.graspStride)));
+    // The shell points enumeration visits: every graspStride-th from the first.
+    const auto stride = static_cast<std::size_t>(std::max(1, task.graspStride));
+    const std::size_t visited = (loaded.object->shell().size() + stride - 1) / stride;
+    const double points = static_cast<double>(visited);
     const double poses = static_cast<double>(e.startPoses), via = static_cast<double>(e.viaPoints);
     const double grasps = static_cast<double>(task.grasps.size());
     // In floating point: a search far beyond any limit must still give a figure, not overflow.

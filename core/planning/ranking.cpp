@@ -26,6 +26,7 @@ std::vector<char> undominated(const std::vector<CandidateResult>& c, int viaCoun
     std::sort(valid.begin(), valid.end(), [&](int a, int b) { return key1(a) != key1(b) ? key1(a) < key1(b) : a < b; });
     // Fenwick tree over the ranks of key2: how many earlier candidates have key2 <= this one's.
     std::vector<double> keys;
+    keys.reserve(valid.size());
     for (int i : valid)
         keys.push_back(key2(i));
     std::vector<double> sorted = keys;

@@ -92,7 +92,8 @@ std::vector<StartPoseResult> sampleStartPoses(const LoadedTask& loaded, const Ha
 
     const StartRegion& region = task.region;
     const Eigen::AlignedBox3d box = startRegionBox(loaded, maps ? mapWorkspace(*maps) : Eigen::AlignedBox3d());
-    const Vec3 lo = box.min(), hi = box.max();
+    const Vec3& lo = box.min();
+    const Vec3& hi = box.max();
     std::array<int, 3> n{}, m{};
     std::size_t total = 1;
     for (int a = 0; a < 3; ++a) {
