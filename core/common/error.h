@@ -11,7 +11,8 @@ struct Error {
     std::string place;   ///< line, field path, link or joint name; empty if the whole file
     std::string message; ///< what was expected and what was found
 
-    /// "file: place: message", omitting empty parts.
+    /// "file: place: message", omitting empty parts; bytes that are not valid UTF-8 are shown
+    /// as <0xNN>.
     std::string toString() const;
 
     /// The same error with a place prefixed, e.g. a field path one level up.
@@ -20,6 +21,9 @@ struct Error {
 
 template <class T>
 using Expected = std::expected<T, Error>;
+
+/// "line L, column C" (both from 1, the column in bytes) of the byte at offset in text, for places.
+std::string textPosition(const std::string& text, std::size_t offset);
 
 /// Shorthand for returning a failure from a function that returns Expected<T>.
 inline std::unexpected<Error> fail(std::string file, std::string place, std::string message)

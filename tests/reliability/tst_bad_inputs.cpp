@@ -9,6 +9,7 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QStringDecoder>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -114,10 +115,14 @@ const Case kTaskCases[] = {
      "{data}/reliability/tasks/cone_edges_huge.json: contact.cone_edges: expected an integer from 3 to 64, found 100000"},
     {"reliability/tasks/deep_nesting.json",
      "{data}/reliability/tasks/deep_nesting.json: name: values nested more than 64 levels deep; a task file needs 7 at most"},
+    {"reliability/tasks/finger_not_in_hand.json",
+     "{data}/reliability/tasks/finger_not_in_hand.json: hand.fingers[2]: expected one of the fingers of dlr_hit2.profile.json (\"thumb\", \"index\", \"middle\", \"ring\", \"little\"), found \"pinky\""},
     {"reliability/tasks/grasp_stride_zero.json",
      "{data}/reliability/tasks/grasp_stride_zero.json: problem.grasp_stride: expected an integer from 1 to 1000000, found 0"},
     {"reliability/tasks/invalid_utf8.json",
-     "{data}/reliability/tasks/invalid_utf8.json: line 4, column 15: JSON syntax error in value: invalid string: ill-formed UTF-8 byte; last read: '\"min\xff""'"},
+     "{data}/reliability/tasks/invalid_utf8.json: line 4, column 15: JSON syntax error in value: invalid string: ill-formed UTF-8 byte; last read: '\"min<0xFF>'"},
+    {"reliability/tasks/latin1_mesh_name.json",
+     "{data}/reliability/tasks/latin1_mesh_name.json: line 9, column 52: JSON syntax error in value: invalid string: ill-formed UTF-8 byte; last read: '\"../objects/W<0xFC>'"},
     {"reliability/tasks/map_resolution_zero.json",
      "{data}/reliability/tasks/map_resolution_zero.json: planner.map_resolution: expected a number > 0 m, found 0"},
     {"reliability/tasks/mass_negative.json",
@@ -158,6 +163,8 @@ const Case kTaskCases[] = {
      "{data}/reliability/tasks/nul_byte.json: line 3, column 11: JSON syntax error in object key: invalid string: control character U+0000 (NUL) must be escaped to \\u0000; last read: '\"version<U+0000>'; expected string literal"},
     {"reliability/tasks/orientation_step_negative.json",
      "{data}/reliability/tasks/orientation_step_negative.json: problem.region.rpy_step_deg[2]: expected a number >= 0 degrees, found -10"},
+    {"reliability/tasks/planar_task_spatial_hand.json",
+     "{data}/reliability/tasks/planar_task_spatial_hand.json: hand.planar: the task says the hand is planar, but its profile dlr_hit2.profile.json says spatial"},
     {"reliability/tasks/profile_is_a_urdf.json",
      "{data}/hands/ok.urdf: line 1, column 1: not valid JSON: syntax error while parsing value - invalid literal; last read: '<'"},
     {"reliability/tasks/profile_missing.json",
@@ -165,7 +172,7 @@ const Case kTaskCases[] = {
     {"reliability/tasks/profile_outside_folder.json",
      "/nonexistent/hand.profile.json: hand profile not found"},
     {"reliability/tasks/profile_png.json",
-     "{data}/reliability/objects/picture.png: line 1, column 1: not valid JSON: syntax error while parsing value - invalid literal; last read: '\x89""'"},
+     "{data}/reliability/objects/picture.png: line 1, column 1: not valid JSON: syntax error while parsing value - invalid literal; last read: '<0x89>'"},
     {"reliability/tasks/radius_zero.json",
      "{data}/reliability/tasks/radius_zero.json: object.radius: expected a number > 0 m, found 0"},
     {"reliability/tasks/spacing_zero.json",
@@ -236,11 +243,11 @@ const Case kHandCases[] = {
     {"reliability/hands/profile_tip_is_palm.profile.json",
      "{data}/reliability/hands/profile_tip_is_palm.profile.json: fingers[0].tip_link: link 'palm' is a palm link, not a fingertip"},
     {"reliability/hands/urdf_empty.profile.json",
-     "{data}/reliability/hands/urdf_empty.urdf: line 0, column 0: malformed XML: Error document empty."},
+     "{data}/reliability/hands/urdf_empty.urdf: the URDF file is empty; expected XML with a <robot> element"},
     {"reliability/hands/urdf_inf_effort.profile.json",
      "{data}/reliability/hands/urdf_inf_effort.urdf: invalid URDF: effort value (inf) is not a valid float; Could not parse limit element for joint [j2]; joint xml is not initialized correctly"},
     {"reliability/hands/urdf_json.profile.json",
-     "{data}/reliability/hands/urdf_json_named.urdf: line 0, column 0: malformed XML: Error document empty."},
+     "{data}/reliability/hands/urdf_json_named.urdf: line 1, column 1: not XML, so not a URDF: expected '<' (a URDF is XML with a <robot> element), found '{' (a JSON file?)"},
     {"reliability/hands/urdf_mesh_outside_folder.profile.json",
      "{data}/reliability/hands/urdf_mesh_outside_folder.urdf: link 'tip' (line 9): mesh '../../../../../../../../../../nonexistent/tip.stl' not found (looked for /nonexistent/tip.stl)"},
     {"reliability/hands/urdf_mesh_png.profile.json",
@@ -259,6 +266,8 @@ const Case kHandCases[] = {
      "{data}/reliability/hands/urdf_nan_origin.urdf: invalid URDF: Unable to parse component [nan] to a double (while parsing a vector value); Malformed parent origin element for joint [j2]; joint xml is not initialized correctly"},
     {"reliability/hands/urdf_not_a_robot.profile.json",
      "{data}/reliability/hands/urdf_not_a_robot.urdf: not a URDF: expected a <robot> element at the top level"},
+    {"reliability/hands/urdf_png.profile.json",
+     "{data}/reliability/objects/picture.png: line 1, column 1: not XML, so not a URDF: expected '<' (a URDF is XML with a <robot> element), found the byte 0x89 (a binary file?)"},
     {"reliability/hands/urdf_self_mimic.profile.json",
      "{data}/reliability/hands/urdf_self_mimic.urdf: joint 'j2' (line 18): mimic joints mimic each other in a circle"},
     {"reliability/hands/urdf_zero_axis.profile.json",
@@ -267,28 +276,30 @@ const Case kHandCases[] = {
 
 // Result files, through `dexplan-cli merge -o OUT RESULT` (their reader is parseResult).
 const Case kResultCases[] = {
-    {"reliability/results/empty.json",
-     "{data}/reliability/results/empty.json: not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 1: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"},
+    {"reliability/results/empty.json", "{data}/reliability/results/empty.json: result file is empty; expected a JSON object"},
     {"reliability/results/picture.json",
-     "{data}/reliability/results/picture.json: not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 1: syntax error while parsing value - invalid literal; last read: '\x89""'"},
+     "{data}/reliability/results/picture.json: line 1, column 1: JSON syntax error in value: invalid literal; last read: '<0x89>'"},
     {"reliability/results/truncated.json",
-     "{data}/reliability/results/truncated.json: not valid JSON: [json.exception.parse_error.101] parse error at line 37, column 10: syntax error while parsing object key - invalid string: missing closing quote; last read: '\"torqu'; expected string literal"},
-    {"reliability/results/wrong_format.json", "{data}/reliability/results/wrong_format.json: format: expected \"dexplan-result\""},
-    {"reliability/results/newer_version.json", "{data}/reliability/results/newer_version.json: version: expected 1"},
-    {"reliability/results/missing_start_poses.json", "{data}/reliability/results/missing_start_poses.json: start_poses: missing"},
+     "{data}/reliability/results/truncated.json: line 37, column 10: JSON syntax error in object key: invalid string: missing closing quote; last read: '\"torqu'; expected string literal"},
+    {"reliability/results/wrong_format.json",
+     "{data}/reliability/results/wrong_format.json: format: expected \"dexplan-result\", found the string \"dexplan-task\""},
+    {"reliability/results/newer_version.json",
+     "{data}/reliability/results/newer_version.json: version: this file is version 2; this reader reads version 1"},
+    {"reliability/results/missing_start_poses.json",
+     "{data}/reliability/results/missing_start_poses.json: start_poses: required field is missing"},
     {"reliability/results/problem_not_an_integer.json",
-     "{data}/reliability/results/problem_not_an_integer.json: problem: expected an integer"},
+     "{data}/reliability/results/problem_not_an_integer.json: problem: expected an integer, found the string \"one\""},
 };
 
 // Result files the fuzzers found (they live in fuzz/regressions, outside the data folder): the
 // message after "dexplan-cli: FILE: ".
-const std::map<std::string, const char*> kResultBugs = {
+const std::map<std::string, const char*> kFuzzedResults = {
     {"../../fuzz/regressions/result/grid_index_not_an_array.json",
-     "a value has the wrong type: [json.exception.type_error.302] type must be array, but is string"},
+     "start_poses[0].grid_index: expected an array of 3 integers, found the string \"x\""},
     {"../../fuzz/regressions/result/number_overflow.json",
-     "not a usable JSON value: [json.exception.out_of_range.406] number overflow parsing '1e999'"},
+     "max_quality: expected a finite number, found 1e999 (out of range, at line 23, column 21)"},
     {"../../fuzz/regressions/result/reason_count_not_a_number.json",
-     "a value has the wrong type: [json.exception.type_error.302] type must be number, but is string"},
+     "counts.by_reason.valid: expected an integer, found the string \"many\""},
     {"../../fuzz/regressions/result/candidate_start_pose_out_of_range.json",
      "candidates[0].start_pose: expected an index below 2, found 99"},
     {"../../fuzz/regressions/result/best_candidate_out_of_range.json",
@@ -301,7 +312,8 @@ const std::set<QString> kValid = {"tasks/valid_minimal.json", "tasks/closed_mesh
                                   // A UTF-8 byte order mark is tolerated.
                                   "reliability/tasks/utf8_bom.json"};
 
-/// What stderr must be: bytes, since some messages quote the invalid bytes they found.
+/// What stderr must be, as bytes: the messages that quote bytes which are not UTF-8 (a Latin-1
+/// name, a binary file) show them as <0xNN>, so that every message is valid UTF-8.
 QByteArray expected(const char* message)
 {
     return "dexplan-cli: " + QByteArray(message).replace("{data}", kData.toUtf8()) + "\n";
@@ -321,6 +333,13 @@ QByteArray minimalTaskWith(const QString& profile, const QJsonObject& object = {
     if (!object.isEmpty())
         task["object"] = object;
     return QJsonDocument(task).toJson();
+}
+
+bool isUtf8(const QByteArray& bytes)
+{
+    QStringDecoder decoder(QStringDecoder::Utf8);
+    [[maybe_unused]] const QString text = decoder(bytes);
+    return !decoder.hasError();
 }
 
 QString describe(const CliRun& r)
@@ -376,6 +395,7 @@ void TestBadInputs::taskFiles()
     QVERIFY2(r.exitCode == 2, qPrintable(describe(r)));
     QCOMPARE(r.out, QByteArray());
     QCOMPARE(r.err, message);
+    QVERIFY(isUtf8(r.err));
 }
 
 void TestBadInputs::handFiles_data()
@@ -400,6 +420,7 @@ void TestBadInputs::handFiles()
     QVERIFY2(r.exitCode == 2, qPrintable(describe(r)));
     QCOMPARE(r.out, QByteArray());
     QCOMPARE(r.err, message);
+    QVERIFY(isUtf8(r.err));
 }
 
 void TestBadInputs::hugeMeshes_data()
@@ -462,10 +483,10 @@ void TestBadInputs::hugeMeshes()
 void TestBadInputs::resultFiles_data()
 {
     QTest::addColumn<QString>("file");
-    QTest::addColumn<QByteArray>("message");  // empty: a known bug, see kResultBugs
+    QTest::addColumn<QByteArray>("message");  // empty: a file the fuzzer found, see kFuzzedResults
     for (const Case& c : kResultCases)
         QTest::newRow(c.file) << QString(c.file) << expected(c.message);
-    for (const auto& [file, bug] : kResultBugs)
+    for (const auto& [file, found] : kFuzzedResults)
         QTest::newRow(file.c_str()) << QString::fromStdString(file) << QByteArray();
 }
 
@@ -477,9 +498,10 @@ void TestBadInputs::resultFiles()
     const QString out = m_dir.filePath("merged.json");
     const CliRun r = runCli({"merge", "-o", out, in});
     if (message.isEmpty())
-        message = "dexplan-cli: " + in.toUtf8() + ": " + QByteArray(kResultBugs.at(file.toStdString())) + "\n";
+        message = "dexplan-cli: " + in.toUtf8() + ": " + QByteArray(kFuzzedResults.at(file.toStdString())) + "\n";
     QVERIFY2(r.exitCode == 2, qPrintable(describe(r)));
     QCOMPARE(r.err, message);
+    QVERIFY(isUtf8(r.err));
     QVERIFY(!QFile::exists(out));
 }
 

@@ -9,8 +9,11 @@
 #include "core/model/task.h"
 #include "core/planning/planner.h"
 #include "core/planning/result_io.h"
+#include "core/planning/start_poses.h"
 
 #include <QTest>
+
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -91,6 +94,8 @@ private slots:
     void deterministicOverThreads();
     void shardsMergeIntoOneRun();
     void resultFileRoundTrip();
+    void resultReaderNamesThePlace_data();
+    void resultReaderNamesThePlace();
     void viaPointsAreInEquilibrium();
     void problem1MatchesThePaper();
     void penaltiesFollowTheEquations();
@@ -98,6 +103,11 @@ private slots:
     void automaticRegionFollowsTheWorkspace();
     void cancelGivesPartialResult();
     void estimateRefusesHugeSearches();
+    void refusedBeforeTheMaps_data();
+    void refusedBeforeTheMaps();
+    void suggestedMapResolutionFits();
+    void loadTaskNamesTheFields_data();
+    void loadTaskNamesTheFields();
 };
 
 void TestPlanner::fastEqualsReference_data()
@@ -206,7 +216,94 @@ void TestPlanner::resultFileRoundTrip()
 
     auto broken = parseResult(R"({"format": "dexplan-result", "version": 1, "problem": "one"})", "bad.json");
     QVERIFY(!broken.has_value());
-    QCOMPARE(QString::fromStdString(broken.error().toString()), QString("bad.json: problem: expected an integer"));
+    QCOMPARE(QString::fromStdString(broken.error().toString()),
+             QString("bad.json: problem: expected an integer, found the string \"one\""));
+}
+
+void TestPlanner::resultReaderNamesThePlace_data()
+{
+    // A result file with one defect; the error names its place (a field path, or the line and
+    // column of a syntax error) and what it found.
+    QTest::addColumn<QString>("path");     // where a value is replaced, e.g. start_poses/1/position/2
+    QTest::addColumn<QString>("value");    // the JSON put there; empty: removed, or the text changed there
+    QTest::addColumn<QString>("expected"); // the error after "bad.json: "
+    QTest::newRow("a string for a number") << "start_poses/1/position/2" << "\"a\""
+                                           << "start_poses[1].position[2]: expected a number, found the string \"a\"";
+    QTest::newRow("a fraction for an index") << "candidates/0/contacts/1/shell_index" << "1.5"
+                                             << "candidates[0].contacts[1].shell_index: expected an integer, found 1.5";
+    QTest::newRow("an index beyond int") << "best_pose" << "4294967296"
+                                         << "best_pose: expected an integer from -2147483648 to 2147483647, found 4294967296";
+    QTest::newRow("an unknown rejection") << "candidates/0/rejection" << "\"bogus\""
+                                          << "candidates[0].rejection: expected one of \"valid\", \"palm-collision\", "
+                                             "\"unreachable\", \"infeasible-normal\", \"finger-collision\", "
+                                             "\"finger-finger-collision\", \"not-force-closure\", \"force-infeasible\", "
+                                             "\"torque-limit\", \"stopped\", found the string \"bogus\"";
+    QTest::newRow("an unknown set") << "start_poses/0/set" << "\"X_all\""
+                                    << "start_poses[0].set: expected one of \"X\", \"X_reach\", \"X_feas\", \"X_final\", "
+                                       "found the string \"X_all\"";
+    QTest::newRow("a number for a finger name") << "parameters/fingers/1" << "7"
+                                                << "parameters.fingers[1]: expected a string, found 7";
+    QTest::newRow("a short rotation row") << "start_poses/0/rotation/1" << "[1, 0]"
+                                          << "start_poses[0].rotation[1]: expected a row of 3 numbers, found an array of 2 values";
+    QTest::newRow("counts not an object") << "counts" << "[]" << "counts: expected an object, found an empty array";
+    QTest::newRow("a missing field") << "start_poses/0/detail" << "" << "start_poses[0].detail: required field is missing";
+    QTest::newRow("a field twice") << "format" << ""
+                                   << "format: duplicate field (a field may appear once in an object)";
+    // {at}: the line and column of the byte marked in the changed text (the comma too many, the
+    // number's last digit).
+    QTest::newRow("a comma too many") << "version" << ""
+                                      << "{at}: JSON syntax error in object key: unexpected ','; expected string literal";
+    QTest::newRow("a number too large") << "max_quality" << ""
+                                        << "max_quality: expected a finite number, found 1e999 (out of range, at {at})";
+}
+
+void TestPlanner::resultReaderNamesThePlace()
+{
+    QFETCH(QString, path);
+    QFETCH(QString, value);
+    QFETCH(QString, expected);
+    static const std::string good = resultToJson(run(prepare(reducedTask("paper_problem1_2d.json")), PlanOptions{}));
+    QVERIFY(parseResult(good, "good.json").has_value());
+    std::string text = good;
+    std::size_t marked = std::string::npos;
+    // The text as the writer lays it out, with one change; the offset of the change.
+    auto replaceFirst = [&text](const std::string& from, const std::string& to) {
+        const std::size_t at = text.find(from);
+        if (at != std::string::npos)
+            text.replace(at, from.size(), to);
+        return at;
+    };
+    if (!value.isEmpty()) {
+        // Follow the path through the document and replace the value at its end.
+        nlohmann::ordered_json doc = nlohmann::ordered_json::parse(good);
+        doc[nlohmann::ordered_json::json_pointer("/" + path.toStdString())] = nlohmann::ordered_json::parse(value.toStdString());
+        text = doc.dump(1);
+    } else if (path == "start_poses/0/detail") {
+        nlohmann::ordered_json doc = nlohmann::ordered_json::parse(good);
+        QCOMPARE(doc["start_poses"][0].erase("detail"), std::size_t(1));
+        text = doc.dump(1);
+    } else if (path == "format") {
+        QVERIFY(replaceFirst("\"format\": \"dexplan-result\",", "\"format\": \"dexplan-result\", \"format\": \"x\",")
+                != std::string::npos);
+    } else if (path == "version") {
+        const std::string version = "\"version\": 1,";
+        const std::size_t at = replaceFirst(version, version + ",");
+        QVERIFY(at != std::string::npos);
+        marked = at + version.size();
+    } else {
+        const std::size_t at = text.find("\"max_quality\": ");
+        QVERIFY(at != std::string::npos);
+        text.replace(at, text.find(',', at) - at, "\"max_quality\": 1e999");
+        marked = text.find("1e999", at) + 4;
+    }
+    if (marked != std::string::npos) {
+        const std::size_t lineStart = text.rfind('\n', marked) + 1; // 0 on the first line
+        const auto line = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(marked), '\n') + 1;
+        expected.replace("{at}", QString("line %1, column %2").arg(line).arg(marked - lineStart + 1));
+    }
+    const auto r = parseResult(text, "bad.json");
+    QVERIFY2(!r.has_value(), text.substr(0, 400).c_str());
+    QCOMPARE(QString::fromStdString(r.error().toString()), "bad.json: " + expected);
 }
 
 void TestPlanner::viaPointsAreInEquilibrium()
@@ -370,6 +467,8 @@ void TestPlanner::automaticRegionFollowsTheWorkspace()
         }
         QCOMPARE(pose.position.z(), 0.0);
     }
+    // What the refusals count before sampling is what sampling gives.
+    QCOMPARE(startPoseCount(p.loaded, startRegionBox(p.loaded, mapWorkspace(*p.maps))), static_cast<double>(r.poses.size()));
 }
 
 void TestPlanner::cancelGivesPartialResult()
@@ -399,6 +498,126 @@ void TestPlanner::estimateRefusesHugeSearches()
     auto r = plan(*loaded, **maps, o, StopCondition{}, {});
     QVERIFY(!r.has_value());
     QVERIFY(QString::fromStdString(r.error().message).contains("reduce the start region"));
+}
+
+void TestPlanner::refusedBeforeTheMaps_data()
+{
+    QTest::addColumn<double>("mapResolution");
+    QTest::addColumn<double>("step");
+    QTest::addColumn<QString>("place");
+    QTest::addColumn<QString>("start"); // of the message
+    QTest::newRow("1 µm voxels") << 1e-6 << 0.5 << "planner.map_resolution" << "a map resolution of 1e-06 m gives";
+    QTest::newRow("automatic region, 10 µm steps") << 0.002 << 1e-5 << "problem.region"
+                                                   << "the automatic region gives a search of about";
+}
+
+void TestPlanner::refusedBeforeTheMaps()
+{
+    // Either would exhaust the memory once the maps or the poses were made: refused from the
+    // fingertips' reach alone, naming the task file and the field.
+    QFETCH(double, mapResolution);
+    QFETCH(double, step);
+    QFETCH(QString, place);
+    QFETCH(QString, start);
+    Task t = reducedTask("paper_problem3_2d.json");
+    t.region.automatic = true;
+    t.region.step = Vec3(step, step, 0.0);
+    t.mapResolution = mapResolution;
+    auto loaded = loadTask(t, "/tasks/huge.json");
+    QVERIFY(loaded.has_value());
+    QCOMPARE(QString::fromStdString(loaded->file.string()), QString("/tasks/huge.json"));
+    const auto fits = checkSearchFits(*loaded, PlanOptions{});
+    QVERIFY(!fits.has_value());
+    QCOMPARE(QString::fromStdString(fits.error().file), QString("/tasks/huge.json"));
+    QCOMPARE(QString::fromStdString(fits.error().place), place);
+    QVERIFY2(QString::fromStdString(fits.error().message).startsWith(start), fits.error().message.c_str());
+    if (place == "planner.map_resolution") {
+        // prepareMaps refuses it too, for callers that do not ask first.
+        auto maps = prepareMaps(*loaded, PlanOptions{}, StopCondition{}, {});
+        QVERIFY(!maps.has_value());
+        QCOMPARE(maps.error().toString(), fits.error().toString());
+    }
+}
+
+void TestPlanner::suggestedMapResolutionFits()
+{
+    // The resolution the refusal suggests passes under the same limit; half of it does not.
+    Task t = reducedTask("paper_problem3_2d.json");
+    t.mapResolution = 1e-5;
+    auto loaded = loadTask(t);
+    QVERIFY(loaded.has_value());
+    PlanOptions o;
+    o.memoryLimitBytes = std::size_t(64) << 20;
+    const auto refused = checkSearchFits(*loaded, o);
+    QVERIFY(!refused.has_value());
+    const std::string& message = refused.error().message;
+    const std::string key = "(at least ";
+    const std::size_t at = message.find(key);
+    QVERIFY2(at != std::string::npos, message.c_str());
+    const double suggested = std::stod(message.substr(at + key.size()));
+    QVERIFY2(suggested > t.mapResolution, message.c_str());
+    Task fine = t;
+    fine.mapResolution = suggested;
+    auto fits = loadTask(fine);
+    QVERIFY(fits.has_value());
+    const auto passed = checkSearchFits(*fits, o);
+    QVERIFY2(passed.has_value(), passed ? "" : passed.error().toString().c_str());
+    Task finer = t;
+    finer.mapResolution = suggested / 2;
+    auto tooFine = loadTask(finer);
+    QVERIFY(tooFine.has_value());
+    QVERIFY(!checkSearchFits(*tooFine, o).has_value());
+}
+
+void TestPlanner::loadTaskNamesTheFields_data()
+{
+    // A task edited in memory (as in the GUI) meets the checks the reader cannot make without the
+    // hand, and those it makes while reading a file: each names its field as the task file does.
+    QTest::addColumn<QString>("change");
+    QTest::addColumn<QString>("place");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("a finger the hand lacks")
+        << "unknown finger" << "hand.fingers[1]"
+        << "expected one of the fingers of planar2d.profile.json (\"left\", \"right\"), found \"pinky\"";
+    QTest::newRow("a finger twice") << "finger twice" << "hand.fingers[1]" << "finger \"left\" is listed twice";
+    QTest::newRow("a contact of an unused finger")
+        << "unused contact" << "problem.grasps[0].contacts[1].finger"
+        << "expected one of the used fingers (hand.fingers: \"left\", \"right\"), found \"middle\"";
+    QTest::newRow("two contacts of a finger") << "contact twice" << "problem.grasps[0].contacts[1].finger"
+                                              << "finger \"left\" has two contacts in this grasp";
+    QTest::newRow("a contact missing") << "contact missing" << "problem.grasps[2].contacts"
+                                       << "expected one contact for each of the 2 used fingers, found 1";
+    QTest::newRow("no grasps") << "no grasps" << "problem.grasps" << "problem 1 needs candidate grasps";
+    QTest::newRow("no start poses") << "no start poses" << "problem.start_poses" << "problem 1 needs at least one start pose";
+}
+
+void TestPlanner::loadTaskNamesTheFields()
+{
+    QFETCH(QString, change);
+    QFETCH(QString, place);
+    QFETCH(QString, message);
+    auto read = readTask(kTasks / "paper_problem1_2d.json");
+    QVERIFY(read.has_value());
+    Task t = *read;
+    if (change == "unknown finger")
+        t.fingers[1] = "pinky";
+    else if (change == "finger twice")
+        t.fingers[1] = "left";
+    else if (change == "unused contact")
+        t.grasps[0].contacts[1].finger = "middle";
+    else if (change == "contact twice")
+        t.grasps[0].contacts[1].finger = "left";
+    else if (change == "contact missing")
+        t.grasps[2].contacts.pop_back();
+    else if (change == "no grasps")
+        t.grasps.clear();
+    else
+        t.startPoses.clear();
+    auto loaded = loadTask(t, "/tasks/edited.json");
+    QVERIFY(!loaded.has_value());
+    QCOMPARE(QString::fromStdString(loaded.error().file), QString("/tasks/edited.json"));
+    QCOMPARE(QString::fromStdString(loaded.error().place), place);
+    QCOMPARE(QString::fromStdString(loaded.error().message), message);
 }
 
 QTEST_APPLESS_MAIN(TestPlanner)
