@@ -222,10 +222,9 @@ int plan(const PlanArgs& a)
     const double planSeconds = lap();
 
     {
-        const std::string text = resultToJson(*result, !a.noTimings);
         const std::filesystem::path temp = a.output.string() + ".tmp";
         std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        out << text;
+        writeResultJson(*result, out, !a.noTimings);
         out.close();
         std::error_code ec;
         if (!out || (std::filesystem::rename(temp, a.output, ec), ec)) {

@@ -4,22 +4,24 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <iterator>
 
 namespace dexplan {
 
-JsonWriter::JsonWriter(std::string& out, int indent)
+JsonWriter::JsonWriter(std::string& out, int indent, int baseDepth)
     : m_out(out)
     , m_indent(indent)
+    , m_baseDepth(static_cast<std::size_t>(std::max(0, baseDepth)))
 {
 }
 
 void JsonWriter::newline(std::size_t depth)
 {
     m_out += '\n';
-    m_out.append(depth * static_cast<std::size_t>(m_indent), ' ');
+    m_out.append((m_baseDepth + depth) * static_cast<std::size_t>(m_indent), ' ');
 }
 
 void JsonWriter::beforeValue()

@@ -14,7 +14,9 @@ class JsonWriter {
 public:
     enum class Layout { Lines, Inline };
 
-    explicit JsonWriter(std::string& out, int indent = 1);
+    /// baseDepth: the nesting of what is written inside a document another writer makes (its
+    /// line breaks are indented as deep), 0 for a document of its own.
+    explicit JsonWriter(std::string& out, int indent = 1, int baseDepth = 0);
 
     void beginObject(Layout layout = Layout::Lines);
     void endObject();
@@ -52,6 +54,7 @@ private:
 
     std::string& m_out;
     int m_indent;
+    std::size_t m_baseDepth;
     std::vector<Level> m_levels;
     bool m_afterKey = false;
 };

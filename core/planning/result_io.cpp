@@ -333,52 +333,118 @@ void writePose(JsonWriter& w, const StartPoseResult& p)
     w.endObject();
 }
 
-/// The start poses rendered on a few threads (the bulk of a large result), each into its own
-/// string; views[k] is pose k's text. The output does not depend on the thread count.
-std::vector<std::string_view> renderPoses(const std::vector<StartPoseResult>& poses, std::vector<std::string>& texts)
+/// Renders items [0, count) with render(writer, k), a slice of a block on each of a few threads,
+/// each writer nested baseDepth deep, and hands each item's text to place() in order. Blocks bound
+/// the memory; the output does not depend on the thread count.
+template <class Render, class Place>
+void renderInOrder(std::size_t count, int baseDepth, std::size_t minPerThread, const Render& render, const Place& place)
 {
-    constexpr std::size_t kPerThreadMin = 20000;
+    constexpr std::size_t kBlock = 16384;
     const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
-    const std::size_t parts = std::clamp<std::size_t>(poses.size() / kPerThreadMin, 1, std::min<std::size_t>(cores, 8));
-    texts.assign(parts, std::string());
-    std::vector<std::vector<std::size_t>> ends(parts);
-    auto render = [&](std::size_t part) {
-        const std::size_t from = poses.size() * part / parts, to = poses.size() * (part + 1) / parts;
-        std::string& text = texts[part];
-        text.reserve((to - from) * 700);
-        for (std::size_t k = from; k < to; ++k) {
-            JsonWriter w(text);
-            writePose(w, poses[k]);
-            ends[part].push_back(text.size());
+    const std::size_t maxThreads = std::min<std::size_t>(cores, 8);
+    std::vector<std::string> texts(maxThreads);
+    std::vector<std::vector<std::size_t>> ends(maxThreads);
+    for (std::size_t from = 0; from < count; from += kBlock) {
+        const std::size_t to = std::min(count, from + kBlock);
+        const std::size_t parts = std::clamp<std::size_t>((to - from) / std::max<std::size_t>(1, minPerThread), 1, maxThreads);
+        auto work = [&](std::size_t part) {
+            std::string& text = texts[part];
+            text.clear();
+            ends[part].clear();
+            for (std::size_t k = from + (to - from) * part / parts; k < from + (to - from) * (part + 1) / parts; ++k) {
+                JsonWriter w(text, 1, baseDepth);
+                render(w, k);
+                ends[part].push_back(text.size());
+            }
+        };
+        {
+            std::vector<std::jthread> pool;
+            for (std::size_t part = 1; part < parts; ++part)
+                pool.emplace_back(work, part);
+            work(0);
         }
-    };
-    {
-        std::vector<std::jthread> pool;
-        for (std::size_t part = 1; part < parts; ++part)
-            pool.emplace_back(render, part);
-        render(0);
-    }
-    std::vector<std::string_view> views;
-    views.reserve(poses.size());
-    for (std::size_t part = 0; part < parts; ++part) {
-        std::size_t begin = 0;
-        for (const std::size_t end : ends[part]) {
-            views.emplace_back(texts[part].data() + begin, end - begin);
-            begin = end;
+        for (std::size_t part = 0; part < parts; ++part) {
+            std::size_t begin = 0;
+            for (const std::size_t end : ends[part]) {
+                place(std::string_view(texts[part].data() + begin, end - begin));
+                begin = end;
+            }
         }
     }
-    return views;
+}
+
+/// One candidate, its via points one per line; rank as reported (0 if not valid).
+void writeCandidate(JsonWriter& w, const PlanResult& r, const CandidateResult& c, int rank)
+{
+    w.beginObject();
+    w.key("rank").value(rank);
+    w.key("start_pose").value(c.startPose);
+    w.key("grasp").value(c.grasp);
+    w.key("name").value(c.name);
+    w.key("valid").value(c.valid());
+    w.key("rejection").value(rejectionId(c.rejection));
+    w.key("rejected_at_via").value(c.rejectedAtVia);
+    w.key("detail").value(c.detail);
+    w.key("quality").value(c.qualityEpsilon);
+    if (c.valid())
+        w.key("p").value(c.penalty());
+    else
+        w.key("p").null();
+    w.key("p_without_fc").value(c.penaltyWithoutFc);
+    parts(w, "parts", c.parts);
+    w.key("contacts").beginArray();
+    for (std::size_t slot = 0; slot < c.contacts.size(); ++slot) {
+        const GraspContact& gc = c.contacts[slot];
+        w.beginObject(Layout::Inline);
+        w.key("finger").value(slot < r.fingers.size() ? r.fingers[slot] : std::string());
+        w.key("finger_index").value(gc.finger);
+        w.key("shell_index").value(gc.shellIndex);
+        vec(w, "point", gc.p_O);
+        vec(w, "normal", gc.n_O);
+        w.endObject();
+    }
+    w.endArray();
+    w.key("via").beginArray();
+    for (const ViaPointResult& v : c.via) {
+        w.beginObject(Layout::Inline);
+        vec(w, "position", v.X_HO.translation());
+        rotation(w, "rotation", v.X_HO.linear());
+        parts(w, "parts", v.parts);
+        w.key("fingers").beginArray();
+        for (const FingerState& f : v.fingers) {
+            w.beginObject();
+            vecX(w, "q", f.q);
+            vec(w, "contact", f.contact_H);
+            vec(w, "force", f.force_H);
+            vecX(w, "tau", f.tau);
+            w.key("beta").value(f.beta);
+            w.endObject();
+        }
+        w.endArray();
+        w.endObject();
+    }
+    w.endArray();
+    w.endObject();
 }
 
 } // namespace
 
-std::string resultToJson(const PlanResult& r, bool includeTimings)
+namespace {
+
+/// The result file into out, handing it to flush(out) whenever it has grown past a few MB (flush
+/// empties it) and once at the end. Streamed rather than built as a document: a result of 10⁵
+/// start poses is written in a fraction of the planning time. One start pose per line, one via
+/// point per line.
+template <class Flush>
+void renderResult(const PlanResult& r, bool includeTimings, std::string& out, const Flush& flush)
 {
-    // Streamed rather than built as a document: a result of 10⁵ start poses is written in a
-    // fraction of the planning time. One start pose per line, one via point per line.
-    std::string out;
-    out.reserve(512 + r.poses.size() * 400 + r.candidates.size() * (1024 + static_cast<std::size_t>(r.viaPoints) * 600));
+    constexpr std::size_t kFlushBytes = 4 << 20;
     JsonWriter w(out);
+    auto place = [&](std::string_view item) {
+        w.rawValue(item);
+        if (out.size() >= kFlushBytes)
+            flush(out);
+    };
     w.beginObject();
     w.key("format").value(kFormat);
     w.key("version").value(kVersion);
@@ -424,70 +490,45 @@ std::string resultToJson(const PlanResult& r, bool includeTimings)
     w.endArray();
 
     w.key("start_poses").beginArray();
-    {
-        std::vector<std::string> texts;
-        for (const std::string_view pose : renderPoses(r.poses, texts))
-            w.rawValue(pose);
-    }
+    renderInOrder(r.poses.size(), 2, 2000, [&](JsonWriter& pw, std::size_t k) { writePose(pw, r.poses[k]); }, place);
     w.endArray();
 
     w.key("candidates").beginArray();
+    // Ranks count the valid candidates in order.
+    std::vector<int> ranks(r.candidates.size(), 0);
     int rank = 0;
-    for (const CandidateResult& c : r.candidates) {
-        w.beginObject();
-        w.key("rank").value(c.valid() ? ++rank : 0);
-        w.key("start_pose").value(c.startPose);
-        w.key("grasp").value(c.grasp);
-        w.key("name").value(c.name);
-        w.key("valid").value(c.valid());
-        w.key("rejection").value(rejectionId(c.rejection));
-        w.key("rejected_at_via").value(c.rejectedAtVia);
-        w.key("detail").value(c.detail);
-        w.key("quality").value(c.qualityEpsilon);
-        if (c.valid())
-            w.key("p").value(c.penalty());
-        else
-            w.key("p").null();
-        w.key("p_without_fc").value(c.penaltyWithoutFc);
-        parts(w, "parts", c.parts);
-        w.key("contacts").beginArray();
-        for (std::size_t slot = 0; slot < c.contacts.size(); ++slot) {
-            const GraspContact& gc = c.contacts[slot];
-            w.beginObject(Layout::Inline);
-            w.key("finger").value(slot < r.fingers.size() ? r.fingers[slot] : std::string());
-            w.key("finger_index").value(gc.finger);
-            w.key("shell_index").value(gc.shellIndex);
-            vec(w, "point", gc.p_O);
-            vec(w, "normal", gc.n_O);
-            w.endObject();
-        }
-        w.endArray();
-        w.key("via").beginArray();
-        for (const ViaPointResult& v : c.via) {
-            w.beginObject(Layout::Inline);
-            vec(w, "position", v.X_HO.translation());
-            rotation(w, "rotation", v.X_HO.linear());
-            parts(w, "parts", v.parts);
-            w.key("fingers").beginArray();
-            for (const FingerState& f : v.fingers) {
-                w.beginObject();
-                vecX(w, "q", f.q);
-                vec(w, "contact", f.contact_H);
-                vec(w, "force", f.force_H);
-                vecX(w, "tau", f.tau);
-                w.key("beta").value(f.beta);
-                w.endObject();
-            }
-            w.endArray();
-            w.endObject();
-        }
-        w.endArray();
-        w.endObject();
-    }
+    for (std::size_t k = 0; k < r.candidates.size(); ++k)
+        ranks[k] = r.candidates[k].valid() ? ++rank : 0;
+    renderInOrder(
+        r.candidates.size(), 2, 100,
+        [&](JsonWriter& cw, std::size_t k) { writeCandidate(cw, r, r.candidates[k], ranks[k]); }, place);
     w.endArray();
     w.endObject();
     out += '\n';
-    return out;
+    flush(out);
+}
+
+} // namespace
+
+std::string resultToJson(const PlanResult& r, bool includeTimings)
+{
+    std::string out;
+    std::string whole;
+    renderResult(r, includeTimings, out, [&whole](std::string& part) {
+        whole += part;
+        part.clear();
+    });
+    return whole;
+}
+
+bool writeResultJson(const PlanResult& r, std::ostream& stream, bool includeTimings)
+{
+    std::string out;
+    renderResult(r, includeTimings, out, [&stream](std::string& part) {
+        stream.write(part.data(), static_cast<std::streamsize>(part.size()));
+        part.clear();
+    });
+    return static_cast<bool>(stream);
 }
 
 namespace {
@@ -686,7 +727,7 @@ Expected<void> writeResult(const PlanResult& result, const std::filesystem::path
         std::ofstream out(temp, std::ios::binary | std::ios::trunc);
         if (!out)
             return fail(file.string(), "", "cannot write the result file (is the folder writable?)");
-        out << resultToJson(result);
+        writeResultJson(result, out);
         out.flush();
         if (!out) {
             std::error_code ec;

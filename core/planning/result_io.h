@@ -4,6 +4,7 @@
 #include "core/planning/plan_result.h"
 
 #include <filesystem>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,8 @@ namespace dexplan {
 
 /// The result file (JSON, docs/result-format.md). Doubles are written so that they read back exactly.
 std::string resultToJson(const PlanResult& result, bool includeTimings = true);
+/// The same text written to a stream as it is made, a few MB at a time; false if the stream failed.
+bool writeResultJson(const PlanResult& result, std::ostream& stream, bool includeTimings = true);
 Expected<PlanResult> parseResult(const std::string& json, const std::string& fileForErrors);
 Expected<PlanResult> readResult(const std::filesystem::path& file);
 Expected<void> writeResult(const PlanResult& result, const std::filesystem::path& file); ///< atomic
