@@ -62,6 +62,7 @@ EvaluationSetup makeSetup(const LoadedTask& loaded, const HandMaps& maps)
         s.fingers.push_back(&f);
         s.fingerMaps.push_back(&maps.fingers()[slot]);
         s.fingerIndices.push_back(index);
+        s.effort.push_back(f.effort());
         totalDofs += f.dofCount();
     }
     const double rho = task.torqueScale.value_or(loaded.object->maxRadius());
@@ -230,7 +231,10 @@ void evaluateCandidate(const EvaluationSetup& setup, const Pose& X_HO_start, int
         c.detail = std::move(detail);
     };
 
-    ForceProblem forces;
+    // The force problem and its solution keep their storage from candidate to candidate (on this
+    // thread): a search evaluates 10⁵ and more.
+    thread_local ForceProblem forces;
+    thread_local ForceSolution sol;
     forces.friction = setup.friction;
     forces.forceExt = setup.forceExt;
     forces.torqueExt = setup.torqueExt;
@@ -239,8 +243,7 @@ void evaluateCandidate(const EvaluationSetup& setup, const Pose& X_HO_start, int
     forces.J.resize(n);
     forces.tauMax.resize(n);
     for (std::size_t i = 0; i < n; ++i)
-        forces.tauMax[i] = setup.fingers[i]->effort();
-    ForceSolution sol;
+        forces.tauMax[i] = setup.effort[i];
 
     for (int t = 0; t < nt; ++t) {
         if (t == palmVia) {

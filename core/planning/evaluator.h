@@ -28,6 +28,7 @@ struct EvaluationSetup {
     std::vector<const Finger*> fingers;      ///< used fingers, task order
     std::vector<const FingerMap*> fingerMaps;
     std::vector<int> fingerIndices;          ///< into hand->fingers()
+    std::vector<Eigen::VectorXd> effort;     ///< used fingers' DOF effort limits, task order
     std::vector<Motion> via;                 ///< relative motion at each via point
     FrictionModel friction;                  ///< μ, s, ρ, planar
     bool frictionForces = false;             ///< force model "friction" (else min-norm)
