@@ -165,13 +165,14 @@ Eigen::VectorXd externalWrench(const ForceProblem& problem)
 
 namespace {
 
-/// The least-norm forces on matrices of at most MaxColumns columns (Eigen::Dynamic: any), so that
-/// a grasp of a few contacts is solved without touching the heap.
-template <int MaxColumns>
+/// The least-norm forces for Rows wrench rows (3 planar, 6 spatial) on matrices of at most
+/// MaxColumns columns (Eigen::Dynamic: any), so that a grasp of a few contacts is solved with
+/// fixed-size factorisations and without touching the heap.
+template <int Rows, int MaxColumns>
 void minNormForces(const ForceProblem& problem, ForceSolution& solution)
 {
-    using GMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, MaxColumns>;
-    using WVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+    using GMat = Eigen::Matrix<double, Rows, Eigen::Dynamic, 0, Rows, MaxColumns>;
+    using WVec = Eigen::Matrix<double, Rows, 1>;
     using FVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MaxColumns, 1>;
     GMat G;
     fillGraspMatrix(problem.p, problem.friction.planar, G);
@@ -180,7 +181,7 @@ void minNormForces(const ForceProblem& problem, ForceSolution& solution)
     // With G of full row rank, G⁺ w = Gᵀ (G Gᵀ)⁻¹ w: a 3 × 3 or 6 × 6 solve, the common case
     // in the planner's inner loop. Ill-conditioned G Gᵀ falls back to the complete orthogonal
     // decomposition, which gives G⁺ also when G is rank-deficient.
-    using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+    using Small = Eigen::Matrix<double, Rows, Rows>;
     const Small A = G * G.transpose();
     const Eigen::LDLT<Small> ldlt(A);
     const auto& d = ldlt.vectorD();
@@ -223,10 +224,11 @@ void solveMinNormForces(const ForceProblem& problem, ForceSolution& solution)
         solution.ratio.clear();
         return;
     }
-    if (problem.p.size() <= static_cast<std::size_t>(kStackContacts))
-        minNormForces<3 * kStackContacts>(problem, solution);
+    const bool small = problem.p.size() <= static_cast<std::size_t>(kStackContacts);
+    if (problem.friction.planar)
+        small ? minNormForces<3, 3 * kStackContacts>(problem, solution) : minNormForces<3, Eigen::Dynamic>(problem, solution);
     else
-        minNormForces<Eigen::Dynamic>(problem, solution);
+        small ? minNormForces<6, 3 * kStackContacts>(problem, solution) : minNormForces<6, Eigen::Dynamic>(problem, solution);
 }
 
 ForceSolution solveMinNormForces(const ForceProblem& problem)
