@@ -525,8 +525,15 @@ std::string deserialize(const std::string& data, const std::string& key, const M
                 || !r.bytes(smp.padNormal.data(), 3 * sizeof(double)))
                 return "truncated samples";
         }
-        d.buildTree();
         list.push_back(std::move(f));
+    }
+    // The fingers' search trees, each on its own thread.
+    {
+        std::vector<std::jthread> pool;
+        for (std::size_t i = 1; i < list.size(); ++i)
+            pool.emplace_back([&list, i] { MapAccess::impl(list[i]).buildTree(); });
+        if (!list.empty())
+            MapAccess::impl(list[0]).buildTree();
     }
     MapAccess::set(maps, settings, key, true);
     return "";
