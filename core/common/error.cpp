@@ -33,7 +33,7 @@ Error Error::within(const std::string& outerPlace) const
     return e;
 }
 
-std::string textPosition(const std::string& text, std::size_t offset)
+std::string textPosition(std::string_view text, std::size_t offset)
 {
     offset = std::min(offset, text.size());
     std::size_t line = 1, lineStart = 0;

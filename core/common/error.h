@@ -2,6 +2,7 @@
 
 #include <expected>
 #include <string>
+#include <string_view>
 
 namespace dexplan {
 
@@ -23,7 +24,7 @@ template <class T>
 using Expected = std::expected<T, Error>;
 
 /// "line L, column C" (both from 1, the column in bytes) of the byte at offset in text, for places.
-std::string textPosition(const std::string& text, std::size_t offset);
+std::string textPosition(std::string_view text, std::size_t offset);
 
 /// Shorthand for returning a failure from a function that returns Expected<T>.
 inline std::unexpected<Error> fail(std::string file, std::string place, std::string message)

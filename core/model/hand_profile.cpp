@@ -32,20 +32,6 @@ std::string num(double v)
     return buf;
 }
 
-std::string lineColumn(std::string_view text, std::size_t byte)
-{
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
-        }
-    }
-    return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
-
 std::string lineOf(std::string_view text, std::string_view needle)
 {
     const std::size_t at = text.find(needle);
@@ -283,7 +269,7 @@ Expected<Json> parseJson(std::string_view text, const std::string& file)
         if (colon != std::string::npos)
             what = what.substr(colon + 2);
         const std::size_t byte = e.byte > 0 ? e.byte - 1 : 0;
-        return fail(file, lineColumn(text, byte), "not valid JSON: " + showInvalidUtf8(what));
+        return fail(file, textPosition(text, byte), "not valid JSON: " + showInvalidUtf8(what));
     } catch (const Json::exception& e) {
         // Number overflow and the like: find the offending literal for the line.
         std::string what = e.what();

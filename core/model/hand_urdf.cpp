@@ -47,21 +47,6 @@ std::string join(const std::vector<std::string>& parts, const std::string& sep)
     return out;
 }
 
-/// "line L, column C" (both from 1) of the byte at offset in text.
-std::string lineColumn(const std::string& text, std::size_t offset)
-{
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
-        }
-    }
-    return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
-
 /// The character at text[at] for a message: quoted if printable ASCII, else its byte value;
 /// what a file starting with it probably is.
 std::string firstCharacter(const std::string& text, std::size_t at)
@@ -117,7 +102,7 @@ Expected<UrdfDocument> parseUrdf(const std::string& text, const std::string& fil
         return fail(file, "", text.empty() ? "the URDF file is empty; expected XML with a <robot> element"
                                            : "the URDF file holds only white space; expected XML with a <robot> element");
     if (text[start] != '<')
-        return fail(file, lineColumn(text, start),
+        return fail(file, textPosition(text, start),
                     "not XML, so not a URDF: expected '<' (a URDF is XML with a <robot> element), found "
                         + firstCharacter(text, start));
 
