@@ -745,18 +745,18 @@ Expected<PlanResult> planReference(const LoadedTask& loaded, const HandMaps& map
 
 namespace {
 
-/// Runs work on this many threads (this one alone for 1) and waits for them.
+/// Runs work(t) for t in [0, threads) on as many threads (this one alone for 1) and waits for them.
 template <class Work>
 void runOnThreads(int threads, const Work& work)
 {
     if (threads <= 1) {
-        work();
+        work(0);
         return;
     }
     std::vector<std::jthread> pool;
     pool.reserve(static_cast<std::size_t>(threads));
     for (int t = 0; t < threads; ++t)
-        pool.emplace_back(work);
+        pool.emplace_back(work, t);
 }
 
 } // namespace
@@ -805,9 +805,17 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
     threads = std::clamp(threads, 1, std::max<int>(1, static_cast<int>(outputs.size())));
     result.threads = threads;
     ProgressThrottle throttle(progress, static_cast<long long>(outputs.size()));
+    // One planner (evaluation setup, collision model, caches) per worker, kept for the details.
+    std::vector<std::unique_ptr<FastPlanner>> planners(static_cast<std::size_t>(threads));
+    auto plannerOf = [&](int t) -> FastPlanner& {
+        auto& planner = planners[static_cast<std::size_t>(t)];
+        if (!planner)
+            planner = std::make_unique<FastPlanner>(loaded, maps, options, stop);
+        return *planner;
+    };
     std::atomic<std::size_t> next{0};
-    auto work = [&]() {
-        FastPlanner planner(loaded, maps, options, stop);
+    auto work = [&](int t) {
+        FastPlanner& planner = plannerOf(t);
         for (;;) {
             const std::size_t i = next.fetch_add(1);
             if (i >= outputs.size() || stop.stopRequested())
@@ -873,8 +881,8 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
         toDetail.push_back(&c);
     }
     std::atomic<std::size_t> nextDetail{0};
-    auto detailWork = [&]() {
-        const FastPlanner planner(loaded, maps, options, stop);
+    auto detailWork = [&](int t) {
+        const FastPlanner& planner = plannerOf(t);
         for (;;) {
             const std::size_t i = nextDetail.fetch_add(1);
             if (i >= toDetail.size())
