@@ -111,6 +111,56 @@ std::string plyHeaderProblem(const std::filesystem::path& file)
     return "no end_header in the first 64 KiB";
 }
 
+/// What is wrong with a COLLADA file's index lists, empty if nothing. assimp reads a <p> element's
+/// text as whole numbers until its end, and a character that cannot start one (a letter, a
+/// decimal point) stops it from advancing: it then appends zeros until memory runs out. So every
+/// <p> is checked first: blanks and whole numbers with an optional sign, nothing else (no
+/// entities, comments or CDATA either).
+std::string daeIndexProblem(const std::filesystem::path& file, std::uintmax_t bytes)
+{
+    std::ifstream in(file, std::ios::binary);
+    std::string text(static_cast<std::size_t>(bytes), '\0');
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+    const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+    for (std::size_t at = text.find('<'); at != std::string::npos; at = text.find('<', at + 1)) {
+        if (text.compare(at, 4, "<!--") == 0) { // a commented-out <p> is not read
+            at = text.find("-->", at + 4);
+            if (at == std::string::npos)
+                break;
+            continue;
+        }
+        if (text.compare(at, 2, "<p") != 0)
+            continue;
+        const std::size_t after = at + 2;
+        if (after >= text.size() || !(text[after] == '>' || text[after] == '/' || blank(text[after])))
+            continue; // <param>, <polylist>, ...
+        const std::size_t close = text.find('>', after);
+        if (close == std::string::npos)
+            return textPosition(text, at) + ": the <p> element is not closed";
+        if (text[close - 1] == '/')
+            continue; // <p/>: no indices
+        for (std::size_t i = close + 1; i < text.size(); ++i) {
+            const char c = text[i];
+            if (c == '<') {
+                if (text.compare(i, 3, "</p") == 0)
+                    break;
+                // A comment or CDATA section would hide its text from this check but not from assimp.
+                return textPosition(text, i) + ": the index list <p> holds markup, where only whole numbers belong";
+            }
+            if (blank(c) || digit(c))
+                continue;
+            if ((c == '+' || c == '-') && i + 1 < text.size() && digit(text[i + 1]))
+                continue;
+            const std::string shown = std::isprint(static_cast<unsigned char>(c)) ? std::string(1, c)
+                                                                                  : "byte " + std::to_string(static_cast<unsigned char>(c));
+            return textPosition(text, i) + ": the index list <p> holds '" + shown + "', where only whole numbers belong";
+        }
+    }
+    return {};
+}
+
 /// How many triangles a file holds at least, read without parsing it, so that a huge mesh is
 /// refused before the importer allocates it.
 struct TriangleCount {
@@ -212,6 +262,9 @@ Expected<TriangleMesh> loadMesh(const std::filesystem::path& file, const MeshLoa
     if (extension == ".ply")
         if (const std::string problem = plyHeaderProblem(file); !problem.empty())
             return fail(name, "", "not a readable PLY file: " + problem);
+    if (extension == ".dae")
+        if (const std::string problem = daeIndexProblem(file, bytes); !problem.empty())
+            return fail(name, "", "not a readable COLLADA file: " + problem);
     if (const TriangleCount least = trianglesAtLeast(file, bytes); least.count > options.maxTriangles)
         return fail(name, "", "mesh has " + std::string(least.exact ? "" : "at least ") + std::to_string(least.count)
                                   + " triangles, more than the limit of " + std::to_string(options.maxTriangles)

@@ -133,6 +133,8 @@ const Case kTaskCases[] = {
      "{data}/reliability/tasks/max_points_negative.json: object.max_points: expected an integer from 1 to 10000000, found -1"},
     {"reliability/tasks/mesh_ascii_stl_truncated.json",
      "{data}/reliability/objects/truncated_ascii.stl: not a readable mesh (STL, OBJ, DAE or PLY expected): STL: Invalid number of vertices"},
+    {"reliability/tasks/mesh_dae_index_not_whole.json",
+     "{data}/reliability/objects/index_decimal_point.dae: not a readable COLLADA file: line 18, column 37: the index list <p> holds '.', where only whole numbers belong"},
     {"reliability/tasks/mesh_degenerate.json",
      "{data}/reliability/objects/degenerate.obj: mesh has no triangles of non-zero area"},
     {"reliability/tasks/mesh_huge_coordinates.json",
