@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The reliability checks CI runs after the test suite (docs/reliability.md):
-#   asan  the debug preset (AddressSanitizer + UBSan) built without the GUI and its tests run
+#   asan  the asan preset (AddressSanitizer + UBSan at -O1) built without the GUI and its tests run
 #         (CI_CHECKS_ASAN_GUI=1: with the GUI and its tests too, which roughly doubles the time)
 #   tsan  a ThreadSanitizer build of the core, running the planning, map and fault tests
 #   fuzz  each fuzz target for a short while from its checked-in corpus
@@ -62,15 +62,15 @@ step_asan() {
     local log="$logs/asan.log"
     local gui=OFF
     [ "${CI_CHECKS_ASAN_GUI:-0}" = 1 ] && gui=ON
-    note "asan: debug preset (ASan + UBSan, GUI $gui), build and test suite; log $log"
+    note "asan: asan preset (ASan + UBSan at -O1, GUI $gui), build and test suite; log $log"
     {
-        cmake --preset debug -DDEXPLAN_BUILD_GUI=$gui &&
-        cmake --build --preset debug -j "$jobs" &&
-        scale_timeouts "$root/build/debug" 8 &&
+        cmake --preset asan -DDEXPLAN_BUILD_GUI=$gui &&
+        cmake --build --preset asan -j "$jobs" &&
+        scale_timeouts "$root/build/asan" 8 &&
         QTEST_FUNCTION_TIMEOUT=2400000 ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1 \
         LSAN_OPTIONS="suppressions=$lsan_supp:print_suppressions=0" \
         UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-            ctest --preset debug -j "$jobs"
+            ctest --preset asan -j "$jobs"
     } >"$log" 2>&1
     local rc=$?
     tail -25 "$log"
