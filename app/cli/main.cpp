@@ -131,15 +131,14 @@ int info(const std::filesystem::path& file)
                              f.z(), t.torqueExt.x(), t.torqueExt.y(), t.torqueExt.z());
     std::cout << fmt::format("friction    μ = {}, {} cone edges, force model {}\n", t.mu, hand.planar() ? 2 : t.coneEdges,
                              forceModelName(t.forceModel));
-    const PlanEstimate e = estimatePlan(*loaded, PlanOptions{});
+    const PlanEstimate e = estimatePlan(*loaded, PlanOptions{}, automaticStartPoses(*loaded));
     std::cout << fmt::format("start poses {}\n", t.problem != 1 && t.region.automatic
-                                                      ? std::string("automatic region (from the hand's workspace)")
+                                                      ? fmt::format("about {} (automatic region over the fingers' reach)", e.startPoses)
                                                       : std::to_string(e.startPoses));
     std::cout << fmt::format("grasps      {}\n", t.enumerateGrasps || t.grasps.empty()
                                                      ? fmt::format("enumerated from the point shell (every {} point)", t.graspStride)
                                                      : fmt::format("{} given", t.grasps.size()));
-    std::cout << fmt::format("estimate    {}{}\n", e.summary,
-                             t.problem != 1 && t.region.automatic ? " (per start position: the region's size comes with the maps)" : "");
+    std::cout << fmt::format("estimate    {}\n", e.summary);
     return kOk;
 }
 
@@ -195,7 +194,7 @@ int plan(const PlanArgs& a)
             lastStage = p.stage;
         };
     if (a.verbose) {
-        const PlanEstimate e = estimatePlan(*loaded, options);
+        const PlanEstimate e = estimatePlan(*loaded, options, automaticStartPoses(*loaded));
         std::cerr << "estimate: " << e.summary << '\n';
     }
     // Refused before the maps are built: the estimate needs none.

@@ -794,6 +794,7 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
     if (options.shardCount > 1)
         result.shard = fmt::format("{}/{}", options.shardIndex + 1, options.shardCount);
     std::vector<PoseOutput> outputs;
+    outputs.reserve(all.size() / static_cast<std::size_t>(options.shardCount) + 1);
     for (StartPoseResult& p : all)
         if (p.index % options.shardCount == options.shardIndex) {
             PoseOutput o;
@@ -829,6 +830,11 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
 
     // Gather in pose order, so the result does not depend on the thread count.
     std::vector<CandidateResult> candidates;
+    std::size_t candidateCount = 0;
+    for (const PoseOutput& o : outputs)
+        candidateCount += o.candidates.size() + o.compact.size();
+    candidates.reserve(candidateCount);
+    result.poses.reserve(outputs.size());
     bool pruned = false;
     for (PoseOutput& o : outputs) {
         for (std::size_t k = 0; k < kRejectionCount; ++k)
@@ -860,11 +866,12 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
         result.poses.push_back(std::move(o.pose));
     }
     // Candidates refer to poses by their position in result.poses.
-    std::unordered_map<int, int> position;
+    // (Poses are sampled with indices 0…N−1; a shard holds every shardCount-th from shardIndex.)
+    std::vector<int> position(all.size(), -1);
     for (std::size_t p = 0; p < result.poses.size(); ++p)
-        position[result.poses[p].index] = static_cast<int>(p);
+        position[static_cast<std::size_t>(result.poses[p].index)] = static_cast<int>(p);
     for (CandidateResult& c : candidates)
-        c.startPose = position[c.startPose];
+        c.startPose = position[static_cast<std::size_t>(c.startPose)];
     if (pruned)
         result.warnings.push_back("many valid grasps per start pose: kept the Pareto front of (P without the quality "
                                   "part, Q) and the lowest ones; the best per pose is exact, the top K list may omit "
@@ -908,6 +915,14 @@ Expected<void> checkSearchFits(const LoadedTask& loaded, const PlanOptions& opti
         return checkAutomaticRegion(loaded, options, startPoseCount(loaded, box));
     }
     return {};
+}
+
+long long automaticStartPoses(const LoadedTask& loaded)
+{
+    if (loaded.task->problem == 1 || !loaded.task->region.automatic)
+        return -1;
+    const double poses = startPoseCount(loaded, startRegionBox(loaded, coarseWorkspace(loaded)));
+    return static_cast<long long>(std::min(poses, 1e15)); // far beyond any limit: only a figure
 }
 
 PlanEstimate estimatePlan(const LoadedTask& loaded, const PlanOptions& options, long long knownStartPoses)

@@ -82,4 +82,9 @@ struct PlanEstimate {
 /// An automatic region's box comes from the maps: pass its pose count once known (else it counts as 1).
 PlanEstimate estimatePlan(const LoadedTask& loaded, const PlanOptions& options, long long knownStartPoses = -1);
 
+/// The start poses of an automatic region before any map is built, counted over the used fingers'
+/// reach from a coarse grid of their joint spaces (what checkSearchFits refuses by); -1 for a task
+/// that lists its start poses or gives a box. For estimatePlan's knownStartPoses.
+long long automaticStartPoses(const LoadedTask& loaded);
+
 } // namespace dexplan

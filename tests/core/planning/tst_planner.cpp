@@ -103,6 +103,7 @@ private slots:
     void automaticRegionFollowsTheWorkspace();
     void cancelGivesPartialResult();
     void estimateRefusesHugeSearches();
+    void automaticRegionCountedBeforeTheMaps();
     void refusedBeforeTheMaps_data();
     void refusedBeforeTheMaps();
     void suggestedMapResolutionFits();
@@ -498,6 +499,31 @@ void TestPlanner::estimateRefusesHugeSearches()
     auto r = plan(*loaded, **maps, o, StopCondition{}, {});
     QVERIFY(!r.has_value());
     QVERIFY(QString::fromStdString(r.error().message).contains("reduce the start region"));
+}
+
+void TestPlanner::automaticRegionCountedBeforeTheMaps()
+{
+    // The estimate before the maps counts an automatic region over the fingers' coarse reach: not
+    // 1, and no more than the poses the maps' workspace then gives (the coarse reach lies inside it).
+    Task t = reducedTask("paper_problem3_2d.json");
+    t.region.automatic = true;
+    t.region.step = Vec3(0.1, 0.1, 0.0);
+    auto loaded = loadTask(t);
+    QVERIFY(loaded.has_value());
+    const long long before = automaticStartPoses(*loaded);
+    QVERIFY2(before > 1, std::to_string(before).c_str());
+    QCOMPARE(estimatePlan(*loaded, PlanOptions{}, before).startPoses, before);
+    auto maps = prepareMaps(*loaded, PlanOptions{}, StopCondition{}, {});
+    QVERIFY(maps.has_value());
+    auto r = plan(*loaded, **maps, PlanOptions{}, StopCondition{}, {});
+    QVERIFY(r.has_value());
+    QVERIFY2(before <= r->totalStartPoses && 4 * before >= r->totalStartPoses,
+             (std::to_string(before) + " before the maps, " + std::to_string(r->totalStartPoses) + " after").c_str());
+    Task boxed = t;
+    boxed.region.automatic = false;
+    auto given = loadTask(boxed);
+    QVERIFY(given.has_value());
+    QCOMPARE(automaticStartPoses(*given), -1LL);
 }
 
 void TestPlanner::refusedBeforeTheMaps_data()
