@@ -56,7 +56,10 @@ Pose walk(const Finger& finger, const Q& q, Visit&& visit)
 {
     Pose X = finger.X_HB;
     for (const ChainJoint& j : finger.chain) {
-        X = X * j.X_PJ;
+        if (j.translationOnly)
+            X.translation() += X.linear() * j.X_PJ.translation();
+        else
+            X = X * j.X_PJ;
         const Vec3 axis_H = X.linear() * j.axis;
         const Vec3 origin_H = X.translation();
         moveBy(X, j, jointValue(j, q));

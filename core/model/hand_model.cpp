@@ -318,6 +318,7 @@ Expected<Finger> HandModelBuilder::buildFinger(std::size_t index)
         cj.name = j.name;
         cj.type = info->type;
         cj.X_PJ = toPose(j.parent_to_joint_origin_transform);
+        cj.translationOnly = cj.X_PJ.linear() == Mat3::Identity();
         cj.axis = info->axis;
         cj.childLink = j.child_link_name;
         if (cj.type != JointType::Fixed) {

@@ -22,6 +22,7 @@ struct ChainJoint {
     std::string name;
     JointType type = JointType::Fixed;
     Pose X_PJ = Pose::Identity();   ///< joint frame in its parent link's frame (URDF origin)
+    bool translationOnly = false;   ///< X_PJ's rotation is exactly the identity (the usual rpy="0 0 0")
     Vec3 axis = Vec3::UnitZ();      ///< unit axis in the joint frame
     int dof = -1;                   ///< index of the finger DOF that drives it, -1 if fixed
     double multiplier = 1.0;        ///< joint value = multiplier * q[dof] + offset (mimic joints)

@@ -107,17 +107,14 @@ FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO
     const fcl::CollisionGeometryd& object = *setup.loaded->object->collisionGeometry();
     const int nt = lastVia >= 0 ? std::min(lastVia + 1, setup.viaCount()) : setup.viaCount();
     FingerTrack track;
-    track.q.reserve(static_cast<std::size_t>(nt));
-    track.tip.reserve(static_cast<std::size_t>(nt));
-    track.links.reserve(static_cast<std::size_t>(nt));
-    track.beta.reserve(static_cast<std::size_t>(nt));
-    track.jointPenalty.reserve(static_cast<std::size_t>(nt));
-    track.normalPenalty.reserve(static_cast<std::size_t>(nt));
     Eigen::VectorXd seed;
-    auto fail = [&](Rejection r, int t, std::string detail) {
+    // Most tracks fail at the start (10⁵ and more in a search): the failure is recorded as what
+    // failed and its figure, the text made only if it is reported.
+    auto fail = [&](Rejection r, int t, TrackFailure what, double value = 0.0) {
         track.rejection = r;
         track.failedVia = t;
-        track.detail = std::move(detail);
+        track.failure = what;
+        track.failedValue = value;
     };
     for (int t = 0; t < nt; ++t) {
         const Pose X_HO = applyMotion(X_HO_start, setup.via[static_cast<std::size_t>(t)]);
@@ -128,18 +125,18 @@ FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO
         // Reach: the voxel map rules out what no configuration reaches; exact IK decides the rest.
         if (t == 0) {
             if (!map.reachable(c_H)) {
-                fail(Rejection::Unreachable, t, finger.name + ": contact outside the workspace");
+                fail(Rejection::Unreachable, t, TrackFailure::OutsideMap);
                 return track;
             }
             const FeasibilitySample* nearest = map.nearest(c_H);
             if (!nearest) {
-                fail(Rejection::Unreachable, t, finger.name + ": empty workspace map");
+                fail(Rejection::Unreachable, t, TrackFailure::EmptyMap);
                 return track;
             }
             seed = nearest->q;
         }
         if (t > 0 && !map.reachable(c_H)) {
-            fail(Rejection::Unreachable, t, finger.name + ": contact leaves the workspace");
+            fail(Rejection::Unreachable, t, TrackFailure::LeavesMap);
             return track;
         }
         IkResult ik = solveFingertipIk(finger, c_H, seed, kIkOptions);
@@ -152,9 +149,7 @@ FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO
             }
         }
         if (!ik.converged) {
-            fail(Rejection::Unreachable, t,
-                 fmt::format("{}: fingertip centre {:.3g} mm from the contact at the closest", finger.name,
-                             ik.error * 1e3));
+            fail(Rejection::Unreachable, t, TrackFailure::IkMissed, ik.error);
             return track;
         }
         seed = ik.q;
@@ -169,14 +164,21 @@ FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO
             track.feasibleAtStart = track.reachableAtStart && feasible;
         }
         if (!feasible) {
-            fail(Rejection::InfeasibleNormal, t,
-                 fmt::format("{}: normal {:.1f}° off the pad, more than γ + θ = {:.1f}°", finger.name,
-                             beta * 180.0 / M_PI, (finger.contactAngle + setup.theta) * 180.0 / M_PI));
+            fail(Rejection::InfeasibleNormal, t, TrackFailure::Normal, beta);
             return track;
         }
         if (hit) {
-            fail(Rejection::FingerCollision, t, finger.name + ": link " + *hit + " collides with the object");
+            fail(Rejection::FingerCollision, t, TrackFailure::Collision);
+            track.failedLink = *hit;
             return track;
+        }
+        if (t == 0) {
+            track.q.reserve(static_cast<std::size_t>(nt));
+            track.tip.reserve(static_cast<std::size_t>(nt));
+            track.links.reserve(static_cast<std::size_t>(nt));
+            track.beta.reserve(static_cast<std::size_t>(nt));
+            track.jointPenalty.reserve(static_cast<std::size_t>(nt));
+            track.normalPenalty.reserve(static_cast<std::size_t>(nt));
         }
         track.jointPenalty.push_back(jointLimitPenalty(finger, ik.q, setup.lambdaQ));
         track.q.push_back(std::move(ik.q));
@@ -186,6 +188,30 @@ FingerTrack trackFinger(const EvaluationSetup& setup, int slot, const Pose& X_HO
         track.normalPenalty.push_back(std::exp(setup.lambdaA * (beta - finger.contactAngle - setup.theta)));
     }
     return track;
+}
+
+std::string trackDetail(const EvaluationSetup& setup, int slot, const FingerTrack& track)
+{
+    const Finger& finger = *setup.fingers[static_cast<std::size_t>(slot)];
+    switch (track.failure) {
+    case TrackFailure::None:
+        return {};
+    case TrackFailure::OutsideMap:
+        return finger.name + ": contact outside the workspace";
+    case TrackFailure::EmptyMap:
+        return finger.name + ": empty workspace map";
+    case TrackFailure::LeavesMap:
+        return finger.name + ": contact leaves the workspace";
+    case TrackFailure::IkMissed:
+        return fmt::format("{}: fingertip centre {:.3g} mm from the contact at the closest", finger.name,
+                           track.failedValue * 1e3);
+    case TrackFailure::Normal:
+        return fmt::format("{}: normal {:.1f}° off the pad, more than γ + θ = {:.1f}°", finger.name,
+                           track.failedValue * 180.0 / M_PI, (finger.contactAngle + setup.theta) * 180.0 / M_PI);
+    case TrackFailure::Collision:
+        return finger.name + ": link " + track.failedLink + " collides with the object";
+    }
+    return {};
 }
 
 std::vector<FingerTrack> trackCandidate(const EvaluationSetup& setup, const Pose& X_HO_start,
@@ -252,7 +278,7 @@ void evaluateCandidate(const EvaluationSetup& setup, const Pose& X_HO_start, int
         }
         for (std::size_t i = 0; i < n; ++i) {
             if (tracks[i]->failedVia == t) {
-                reject(tracks[i]->rejection, t, tracks[i]->detail);
+                reject(tracks[i]->rejection, t, trackDetail(setup, static_cast<int>(i), *tracks[i]));
                 return;
             }
         }

@@ -43,11 +43,16 @@ struct EvaluationSetup {
 /// Builds the setup for a loaded task and its maps.
 EvaluationSetup makeSetup(const LoadedTask& loaded, const HandMaps& maps);
 
+/// Which per-finger check failed, for the readable detail (made only when it is reported).
+enum class TrackFailure { None, OutsideMap, EmptyMap, LeavesMap, IkMissed, Normal, Collision };
+
 /// One finger following one contact along the whole motion.
 struct FingerTrack {
     Rejection rejection = Rejection::None; ///< first failing per-finger condition
     int failedVia = -1;                    ///< via point of the failure, -1 if none
-    std::string detail;
+    TrackFailure failure = TrackFailure::None;
+    double failedValue = 0.0;              ///< IkMissed: the closest distance, m; Normal: β, rad
+    std::string failedLink;                ///< Collision: the link
     bool reachableAtStart = false;         ///< IK succeeded and no finger–object collision at via 0
     bool feasibleAtStart = false;          ///< and the normal is feasible at via 0
     std::vector<Eigen::VectorXd> q;        ///< per via point up to the failure
@@ -59,6 +64,10 @@ struct FingerTrack {
     long long ikSolves = 0;
     bool ok() const { return rejection == Rejection::None; }
 };
+
+/// What failed in a track, as a readable line ("index: contact outside the workspace"); empty
+/// for a track that did not fail.
+std::string trackDetail(const EvaluationSetup& setup, int slot, const FingerTrack& track);
 
 /// The first via point at which the palm collides with the object, -1 if never; link in detail.
 int palmCollisionVia(const EvaluationSetup& setup, const Pose& X_HO_start, std::string* detail);

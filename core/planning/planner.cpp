@@ -584,7 +584,7 @@ private:
                         || (t.failedVia == furthestVia && static_cast<int>(t.rejection) > static_cast<int>(furthestReason))) {
                         furthestVia = t.failedVia;
                         furthestReason = t.rejection;
-                        furthestDetail = t.detail;
+                        furthestDetail = trackDetail(m_setup, static_cast<int>(i), t);
                     }
                     continue;
                 }
@@ -834,6 +834,9 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
     for (const PoseOutput& o : outputs)
         candidateCount += o.candidates.size() + o.compact.size();
     candidates.reserve(candidateCount);
+    // The shell points of each enumerated candidate (none for a given grasp's).
+    std::vector<std::array<int, kMaxEnumeratedFingers>> shells;
+    shells.reserve(candidateCount);
     result.poses.reserve(outputs.size());
     bool pruned = false;
     for (PoseOutput& o : outputs) {
@@ -843,25 +846,19 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
         result.ikSolves += o.ikSolves;
         result.qualityEvaluations += o.qualityEvaluations;
         pruned = pruned || o.pruned;
-        for (CandidateResult& c : o.candidates)
+        for (CandidateResult& c : o.candidates) {
             candidates.push_back(std::move(c));
+            shells.emplace_back();
+        }
+        // Enumerated candidates get their contacts and name once ranked, and only if kept.
         for (const CompactCandidate& cc : o.compact) {
             CandidateResult c;
             c.startPose = o.pose.index;
             c.qualityEpsilon = cc.qualityEpsilon;
             c.parts = cc.parts;
             c.penaltyWithoutFc = cc.penaltyWithoutFc;
-            const PointShell& shell = loaded.object->shell();
-            for (std::size_t i = 0; i < setup.fingers.size(); ++i) {
-                GraspContact gc;
-                gc.finger = setup.fingerIndices[i];
-                gc.shellIndex = cc.shell[i];
-                gc.p_O = shell.points[static_cast<std::size_t>(cc.shell[i])];
-                gc.n_O = shell.normals[static_cast<std::size_t>(cc.shell[i])];
-                c.contacts.push_back(gc);
-            }
-            c.name = enumeratedName(setup, c.contacts);
             candidates.push_back(std::move(c));
+            shells.push_back(cc.shell);
         }
         result.poses.push_back(std::move(o.pose));
     }
@@ -877,7 +874,24 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
                                   "part, Q) and the lowest ones; the best per pose is exact, the top K list may omit "
                                   "runners-up");
     const bool keepAll = loaded.task->problem == 1 && !prototype.enumerates();
-    detail::finish(setup.viaCount(), candidates, result, topK, keepAll, options.shardCount > 1);
+    std::vector<int> keptFrom;
+    detail::finish(setup.viaCount(), candidates, result, topK, keepAll, options.shardCount > 1, &keptFrom);
+    if (prototype.enumerates()) {
+        const PointShell& shell = loaded.object->shell();
+        for (std::size_t k = 0; k < keptFrom.size(); ++k) {
+            CandidateResult& c = result.candidates[k];
+            const auto& key = shells[static_cast<std::size_t>(keptFrom[k])];
+            for (std::size_t i = 0; i < setup.fingers.size(); ++i) {
+                GraspContact gc;
+                gc.finger = setup.fingerIndices[i];
+                gc.shellIndex = key[i];
+                gc.p_O = shell.points[static_cast<std::size_t>(key[i])];
+                gc.n_O = shell.normals[static_cast<std::size_t>(key[i])];
+                c.contacts.push_back(gc);
+            }
+            c.name = enumeratedName(setup, c.contacts);
+        }
+    }
     // Per-via details of the reported valid candidates (ranked first). A stopped run returns at
     // once: it details only the top K.
     // Each candidate is detailed on its own, so the threads share them out in any order.

@@ -19,9 +19,10 @@ void fillParameters(const EvaluationSetup& setup, const LoadedTask& loaded, Plan
 bool furtherThan(const CandidateResult& a, int via, Rejection reason);
 /// max Q over the valid candidates, the fc parts, best per pose, and the kept ranked candidates.
 /// Keeps every candidate with keepAll; with forMerge, also every valid candidate that could still
-/// be a pose's best or among the top K once slices are merged and max Q can only grow.
+/// be a pose's best or among the top K once slices are merged and max Q can only grow. keptFrom,
+/// if given, receives each kept candidate's index in `candidates`.
 void finish(int viaCount, std::vector<CandidateResult>& candidates, PlanResult& result, int topK, bool keepAll,
-            bool forMerge);
+            bool forMerge, std::vector<int>* keptFrom = nullptr);
 void recordDetails(const EvaluationSetup& setup, const Pose& X_HO_start, double maxQuality, CandidateResult& candidate);
 } // namespace detail
 

@@ -81,7 +81,7 @@ std::vector<char> paretoPerPose(const std::vector<CandidateResult>& c)
 } // namespace
 
 void finish(int viaCount, std::vector<CandidateResult>& candidates, PlanResult& r, int topK, bool keepAll,
-            bool forMerge)
+            bool forMerge, std::vector<int>* keptFrom)
 {
     r.maxQuality = 0.0;
     for (const CandidateResult& c : candidates)
@@ -90,15 +90,26 @@ void finish(int viaCount, std::vector<CandidateResult>& candidates, PlanResult& 
     for (CandidateResult& c : candidates)
         applyQualityPenalty(viaCount, r.maxQuality, c);
 
+    // Ranked by the sort keys alone, gathered first: a search may pass 10⁵ candidates and more,
+    // of which only a few are kept.
+    struct Key {
+        bool valid;
+        double penalty;
+        int startPose;
+    };
+    std::vector<Key> keys;
+    keys.reserve(candidates.size());
+    for (const CandidateResult& c : candidates)
+        keys.push_back({c.valid(), c.valid() ? c.penalty() : 0.0, c.startPose});
     std::vector<int> order(candidates.size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-        const CandidateResult& x = candidates[static_cast<std::size_t>(a)];
-        const CandidateResult& y = candidates[static_cast<std::size_t>(b)];
-        if (x.valid() != y.valid())
-            return x.valid();
-        if (x.valid() && x.penalty() != y.penalty())
-            return x.penalty() < y.penalty();
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+        const Key& x = keys[static_cast<std::size_t>(a)];
+        const Key& y = keys[static_cast<std::size_t>(b)];
+        if (x.valid != y.valid)
+            return x.valid;
+        if (x.valid && x.penalty != y.penalty)
+            return x.penalty < y.penalty;
         if (x.startPose != y.startPose)
             return x.startPose < y.startPose;
         return a < b;
@@ -135,6 +146,8 @@ void finish(int viaCount, std::vector<CandidateResult>& candidates, PlanResult& 
         newIndex[static_cast<std::size_t>(i)] = static_cast<int>(out.size());
         out.push_back(std::move(candidates[static_cast<std::size_t>(i)]));
     }
+    if (keptFrom)
+        *keptFrom = std::move(keep);
     r.bestPose = -1;
     double bestP = std::numeric_limits<double>::infinity();
     for (std::size_t p = 0; p < r.poses.size(); ++p) {
