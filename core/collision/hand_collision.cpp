@@ -5,7 +5,6 @@
 
 #include <fcl/fcl.h>
 
-#include <set>
 #include <utility>
 
 namespace dexplan {
@@ -17,6 +16,14 @@ using Geometry = fcl::CollisionGeometryd;
 struct Part {
     std::shared_ptr<Geometry> geometry;
     Pose X_LS = Pose::Identity();
+    Vec3 sphereCenter_L = Vec3::Zero(); ///< the bounding sphere's centre in the link frame
+    double sphereRadius = 0.0;          ///< 0: not known, never ruled out by it
+};
+
+/// A geometry's bounding sphere (that of its local box) placed in H.
+struct Sphere {
+    Vec3 center;
+    double radius;
 };
 
 struct Body {
@@ -55,37 +62,57 @@ std::shared_ptr<Geometry> makeGeometry(const Shape& shape)
     return nullptr;
 }
 
-Pose bodyPose(const Body& body, std::span<const Pose> X_HL)
+const Pose& bodyPose(const Body& body, std::span<const Pose> X_HL)
 {
     if (body.chainIndex < 0)
         return body.X_HL_fixed;
     return X_HL[static_cast<std::size_t>(body.chainIndex)];
 }
 
-/// True when the bounding spheres of the two geometries' local boxes are apart by more than
-/// kSphereMargin: no narrow phase can then find contact. A geometry whose box is not computed
-/// (radius 0) is never ruled out.
-bool spheresApart(const Geometry& a, const Pose& X_HA, const Geometry& b, const Pose& X_HB)
+/// True when two bounding spheres are apart by more than kSphereMargin: no narrow phase can
+/// then find contact. A sphere of radius 0 (a box not computed) is never ruled out.
+bool spheresApart(const Sphere& a, const Sphere& b)
 {
     constexpr double kSphereMargin = 1e-6; // m, well beyond the narrow phase's tolerance
-    if (!(a.aabb_radius > 0.0) || !(b.aabb_radius > 0.0))
+    if (!(a.radius > 0.0) || !(b.radius > 0.0))
         return false;
-    const double reach = a.aabb_radius + b.aabb_radius + kSphereMargin;
-    return (X_HA * a.aabb_center - X_HB * b.aabb_center).squaredNorm() > reach * reach;
+    const double reach = a.radius + b.radius + kSphereMargin;
+    return (a.center - b.center).squaredNorm() > reach * reach;
 }
 
-bool collide(const Part& a, const Pose& X_HA, const Geometry& b, const Pose& X_HB_geom,
+Sphere sphereOf(const Part& part, const Pose& X_HL)
+{
+    return {X_HL * part.sphereCenter_L, part.sphereRadius};
+}
+
+Sphere sphereOf(const Geometry& g, const Pose& X_HG)
+{
+    return {X_HG * g.aabb_center, g.aabb_radius};
+}
+
+/// Part a of a link at X_HA against geometry b at X_HB_geom, whose bounding sphere is bSphere.
+/// Most pairs are far apart; the sphere test costs a fraction of FCL's narrow phase, and the
+/// part's pose is composed only when it cannot rule the pair out.
+bool collide(const Part& a, const Pose& X_HA, const Geometry& b, const Pose& X_HB_geom, const Sphere& bSphere,
              fcl::CollisionResultd* contacts = nullptr, std::size_t maxContacts = 1)
 {
-    const Pose X_HS = X_HA * a.X_LS;
-    // Most pairs are far apart; the sphere test costs a fraction of FCL's narrow phase.
-    if (spheresApart(*a.geometry, X_HS, b, X_HB_geom))
+    if (spheresApart(sphereOf(a, X_HA), bSphere))
         return false;
+    const Pose X_HS = X_HA * a.X_LS;
     fcl::CollisionRequestd request(maxContacts, contacts != nullptr);
     fcl::CollisionResultd local;
     fcl::CollisionResultd& result = contacts ? *contacts : local;
     fcl::collide(a.geometry.get(), X_HS, &b, X_HB_geom, request, result);
     return result.isCollision();
+}
+
+/// Two parts of links at X_HA and X_HB.
+bool collide(const Part& a, const Pose& X_HA, const Part& b, const Pose& X_HB)
+{
+    const Sphere bSphere = sphereOf(b, X_HB);
+    if (spheresApart(sphereOf(a, X_HA), bSphere))
+        return false;
+    return collide(a, X_HA, *b.geometry, X_HB * b.X_LS, bSphere);
 }
 
 } // namespace
@@ -94,7 +121,9 @@ struct HandCollisionModel::Impl {
     std::vector<Body> bodies;
     std::vector<std::vector<int>> fingerBodies; // indices into bodies, per finger (finger links only)
     std::vector<int> palmBodies;
-    std::set<std::pair<int, int>> disabled;     // body index pairs, smaller first
+    std::vector<char> disabled;                 // bodies × bodies, 1 for a pair never checked
+    std::size_t disabledPairs = 0;
+    bool isDisabled(int a, int b) const { return disabled[static_cast<std::size_t>(a) * bodies.size() + static_cast<std::size_t>(b)] != 0; }
 };
 
 HandCollisionModel::HandCollisionModel()
@@ -120,7 +149,12 @@ HandCollisionModel HandCollisionModel::build(const HandModel& hand)
         for (const Shape& shape : lb.collision) {
             if (auto g = makeGeometry(shape)) {
                 g->computeLocalAABB(); // for the bounding-sphere test
-                body.parts.push_back({std::move(g), shape.X_LS});
+                Part part;
+                part.sphereCenter_L = shape.X_LS * g->aabb_center;
+                part.sphereRadius = g->aabb_radius;
+                part.geometry = std::move(g);
+                part.X_LS = shape.X_LS;
+                body.parts.push_back(std::move(part));
             }
         }
         if (body.parts.empty())
@@ -141,6 +175,7 @@ HandCollisionModel HandCollisionModel::build(const HandModel& hand)
         d.bodies.push_back(std::move(body));
     }
 
+    d.disabled.assign(d.bodies.size() * d.bodies.size(), 0);
     // Reference pose: every finger at the middle of its ranges.
     std::vector<std::vector<Pose>> poses;
     for (const Finger& f : fingers)
@@ -156,9 +191,12 @@ HandCollisionModel HandCollisionModel::build(const HandModel& hand)
                     bool touching = false;
                     for (const Part& pa : a.parts)
                         for (const Part& pb : b.parts)
-                            touching = touching || collide(pa, Xa, *pb.geometry, Xb * pb.X_LS);
-                    if (touching)
-                        d.disabled.insert({ia, ib});
+                            touching = touching || collide(pa, Xa, pb, Xb);
+                    if (touching) {
+                        d.disabled[static_cast<std::size_t>(ia) * d.bodies.size() + static_cast<std::size_t>(ib)] = 1;
+                        d.disabled[static_cast<std::size_t>(ib) * d.bodies.size() + static_cast<std::size_t>(ia)] = 1;
+                        ++d.disabledPairs;
+                    }
                 }
             }
         }
@@ -168,10 +206,11 @@ HandCollisionModel HandCollisionModel::build(const HandModel& hand)
 
 std::optional<std::string> HandCollisionModel::palmVsObject(const Geometry& object, const Pose& X_HO) const
 {
+    const Sphere objectSphere = sphereOf(object, X_HO);
     for (int i : m->palmBodies) {
         const Body& body = m->bodies[static_cast<std::size_t>(i)];
         for (const Part& part : body.parts) {
-            if (collide(part, body.X_HL_fixed, object, X_HO))
+            if (collide(part, body.X_HL_fixed, object, X_HO, objectSphere))
                 return body.link;
         }
     }
@@ -184,17 +223,18 @@ std::optional<std::string> HandCollisionModel::fingerVsObject(int finger, std::s
                                                               double tolerance) const
 {
     const double allowed = 1.25 * tipRadius + tolerance;
+    const Sphere objectSphere = sphereOf(object, X_HO);
     for (int i : m->fingerBodies[static_cast<std::size_t>(finger)]) {
         const Body& body = m->bodies[static_cast<std::size_t>(i)];
         const Pose X = bodyPose(body, X_HL);
         for (const Part& part : body.parts) {
             if (!body.isTip) {
-                if (collide(part, X, object, X_HO))
+                if (collide(part, X, object, X_HO, objectSphere))
                     return body.link;
                 continue;
             }
             fcl::CollisionResultd result;
-            if (!collide(part, X, object, X_HO, &result, 16))
+            if (!collide(part, X, object, X_HO, objectSphere, &result, 16))
                 continue;
             for (std::size_t c = 0; c < result.numContacts(); ++c) {
                 if ((result.getContact(c).pos - tipCenter_H).norm() > allowed)
@@ -222,15 +262,15 @@ std::optional<std::string> HandCollisionModel::fingerVsFinger(int fingerA, std::
 {
     for (int ia : m->fingerBodies[static_cast<std::size_t>(fingerA)]) {
         const Body& a = m->bodies[static_cast<std::size_t>(ia)];
-        const Pose Xa = bodyPose(a, X_HL_a);
+        const Pose& Xa = bodyPose(a, X_HL_a);
         for (int ib : m->fingerBodies[static_cast<std::size_t>(fingerB)]) {
-            if (m->disabled.count({std::min(ia, ib), std::max(ia, ib)}))
+            if (m->isDisabled(ia, ib))
                 continue;
             const Body& b = m->bodies[static_cast<std::size_t>(ib)];
-            const Pose Xb = bodyPose(b, X_HL_b);
+            const Pose& Xb = bodyPose(b, X_HL_b);
             for (const Part& pa : a.parts)
                 for (const Part& pb : b.parts)
-                    if (collide(pa, Xa, *pb.geometry, Xb * pb.X_LS))
+                    if (collide(pa, Xa, pb, Xb))
                         return a.link + "/" + b.link;
         }
     }
@@ -239,7 +279,7 @@ std::optional<std::string> HandCollisionModel::fingerVsFinger(int fingerA, std::
 
 std::size_t HandCollisionModel::disabledPairCount() const
 {
-    return m->disabled.size();
+    return m->disabledPairs;
 }
 
 } // namespace dexplan

@@ -386,8 +386,22 @@ struct PoseOutput {
     StartPoseResult pose;
     std::vector<CandidateResult> candidates;  // given grasps: all; enumerated: none (see compact)
     std::vector<CompactCandidate> compact;     // enumerated: valid ones (possibly pruned)
-    CandidateResult furthest;                  // enumerated: the rejected candidate that got furthest
+    // The rejected candidate that got furthest: what a pose without a valid one reports.
+    struct Furthest {
+        Rejection rejection = Rejection::None;
+        int rejectedAtVia = -1;
+        std::string detail;
+    } furthest;
     bool hasFurthest = false;
+    void keepIfFurthest(const CandidateResult& c)
+    {
+        if (hasFurthest && !detail::furtherThan(c, furthest.rejectedAtVia, furthest.rejection))
+            return;
+        furthest.rejection = c.rejection;
+        furthest.rejectedAtVia = c.rejectedAtVia;
+        furthest.detail = c.detail;
+        hasFurthest = true;
+    }
     std::array<long long, kRejectionCount> rejections{};
     long long evaluations = 0, ikSolves = 0, qualityEvaluations = 0;
     bool pruned = false;
@@ -490,7 +504,9 @@ private:
                 feas[i] |= tracks[i].feasibleAtStart;
                 ptrs[i] = &tracks[i];
             }
-            CandidateResult c;
+            // One candidate object per worker, its storage reused from pose to pose; a copy is
+            // kept only if it is reported.
+            CandidateResult& c = m_candidate;
             c.startPose = pose.index;
             c.grasp = static_cast<int>(g);
             c.name = m_loaded.task->grasps[g].name;
@@ -502,13 +518,11 @@ private:
             ++pose.evaluatedCandidates;
             if (c.valid())
                 ++pose.validCandidates;
-            else if (!out.hasFurthest || detail::furtherThan(c, out.furthest.rejectedAtVia, out.furthest.rejection)) {
-                out.furthest = c;
-                out.hasFurthest = true;
-            }
+            else
+                out.keepIfFurthest(c);
             // Problem 1 reports every candidate; otherwise only valid ones can be reported.
             if (c.valid() || m_loaded.task->problem == 1)
-                out.candidates.push_back(std::move(c));
+                out.candidates.push_back(c);
         }
         classify(pose, palmVia, reach, feas);
         if (out.hasFurthest && pose.validCandidates == 0) {
@@ -673,9 +687,8 @@ private:
                     pruneCompact(out.compact, keepLowest);
                     out.pruned = true;
                 }
-            } else if (!out.hasFurthest || detail::furtherThan(c, out.furthest.rejectedAtVia, out.furthest.rejection)) {
-                out.furthest = c;
-                out.hasFurthest = true;
+            } else {
+                out.keepIfFurthest(c);
             }
             // Next combination (odometer order: last finger fastest).
             std::size_t i = n;
@@ -716,6 +729,7 @@ private:
     static constexpr std::size_t kQualityCacheEntries = 1u << 22;
     // Q_g depends only on the contacts in O: computed once per grasp. One cache per worker.
     std::unordered_map<std::array<int, kMaxEnumeratedFingers>, double, ArrayHash> m_qualityCache;
+    CandidateResult m_candidate; // evaluateGiven's, reused
 };
 
 } // namespace

@@ -333,13 +333,15 @@ void writePose(JsonWriter& w, const StartPoseResult& p)
     w.endObject();
 }
 
-/// Renders items [0, count) with render(writer, k), a slice of a block on each of a few threads,
-/// each writer nested baseDepth deep, and hands each item's text to place() in order. Blocks bound
-/// the memory; the output does not depend on the thread count.
+/// Renders items [0, count) with render(writer, k), a slice of a block of `block` items on each
+/// of a few threads, each writer nested baseDepth deep, and hands each item's text to place() in
+/// order. Blocks bound the memory (a few MB of text each: the texts are reused from block to
+/// block); the output does not depend on the thread count.
 template <class Render, class Place>
-void renderInOrder(std::size_t count, int baseDepth, std::size_t minPerThread, const Render& render, const Place& place)
+void renderInOrder(std::size_t count, std::size_t block, int baseDepth, std::size_t minPerThread, const Render& render,
+                   const Place& place)
 {
-    constexpr std::size_t kBlock = 16384;
+    const std::size_t kBlock = std::max<std::size_t>(1, block);
     const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t maxThreads = std::min<std::size_t>(cores, 8);
     std::vector<std::string> texts(maxThreads);
@@ -490,7 +492,8 @@ void renderResult(const PlanResult& r, bool includeTimings, std::string& out, co
     w.endArray();
 
     w.key("start_poses").beginArray();
-    renderInOrder(r.poses.size(), 2, 2000, [&](JsonWriter& pw, std::size_t k) { writePose(pw, r.poses[k]); }, place);
+    // About 600 bytes a pose and 15 kB a candidate of 10 via points: blocks of some 8 MB.
+    renderInOrder(r.poses.size(), 16384, 2, 2000, [&](JsonWriter& pw, std::size_t k) { writePose(pw, r.poses[k]); }, place);
     w.endArray();
 
     w.key("candidates").beginArray();
@@ -500,7 +503,7 @@ void renderResult(const PlanResult& r, bool includeTimings, std::string& out, co
     for (std::size_t k = 0; k < r.candidates.size(); ++k)
         ranks[k] = r.candidates[k].valid() ? ++rank : 0;
     renderInOrder(
-        r.candidates.size(), 2, 100,
+        r.candidates.size(), 512, 2, 64,
         [&](JsonWriter& cw, std::size_t k) { writeCandidate(cw, r, r.candidates[k], ranks[k]); }, place);
     w.endArray();
     w.endObject();
