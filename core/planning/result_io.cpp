@@ -10,8 +10,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <deque>
 #include <fstream>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <string_view>
@@ -526,11 +529,44 @@ std::string resultToJson(const PlanResult& r, bool includeTimings)
 
 bool writeResultJson(const PlanResult& r, std::ostream& stream, bool includeTimings)
 {
-    std::string out;
-    renderResult(r, includeTimings, out, [&stream](std::string& part) {
-        stream.write(part.data(), static_cast<std::streamsize>(part.size()));
-        part.clear();
+    // The text is rendered here (and on the render threads) while a writer thread hands the
+    // finished chunks of a few MB to the stream; at most kQueued wait, which bounds the memory.
+    constexpr std::size_t kQueued = 4;
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::deque<std::string> queue;
+    bool rendered = false;
+    std::jthread writer([&] {
+        for (;;) {
+            std::string chunk;
+            {
+                std::unique_lock lock(mutex);
+                changed.wait(lock, [&] { return !queue.empty() || rendered; });
+                if (queue.empty())
+                    return;
+                chunk = std::move(queue.front());
+                queue.pop_front();
+            }
+            changed.notify_all();
+            stream.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+        }
     });
+    std::string out;
+    renderResult(r, includeTimings, out, [&](std::string& part) {
+        {
+            std::unique_lock lock(mutex);
+            changed.wait(lock, [&] { return queue.size() < kQueued; });
+            queue.push_back(std::move(part));
+        }
+        changed.notify_all();
+        part = std::string();
+    });
+    {
+        std::lock_guard lock(mutex);
+        rendered = true;
+    }
+    changed.notify_all();
+    writer.join();
     return static_cast<bool>(stream);
 }
 
