@@ -13,6 +13,7 @@
 #include "core/planning/start_poses.h"
 
 #include <algorithm>
+#include <iterator>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -381,9 +382,9 @@ struct ArrayHash {
     }
 };
 
-/// Per-pose output of a worker.
+/// What a worker makes of one pose (reused from pose to pose); the pose itself is evaluated in place.
 struct PoseOutput {
-    StartPoseResult pose;
+    StartPoseResult* pose = nullptr;
     std::vector<CandidateResult> candidates;  // given grasps: all; enumerated: none (see compact)
     std::vector<CompactCandidate> compact;     // enumerated: valid ones (possibly pruned)
     // The rejected candidate that got furthest: what a pose without a valid one reports.
@@ -405,6 +406,49 @@ struct PoseOutput {
     std::array<long long, kRejectionCount> rejections{};
     long long evaluations = 0, ikSolves = 0, qualityEvaluations = 0;
     bool pruned = false;
+
+    /// Ready for the next pose, keeping the storage.
+    void clear()
+    {
+        pose = nullptr;
+        candidates.clear();
+        compact.clear();
+        furthest.rejection = Rejection::None;
+        furthest.rejectedAtVia = -1;
+        furthest.detail.clear();
+        hasFurthest = false;
+        rejections.fill(0);
+        evaluations = ikSolves = qualityEvaluations = 0;
+        pruned = false;
+    }
+};
+
+/// Everything a worker made, pose after pose: the candidates of its k-th pose are
+/// candidates[candidateStart[k], candidateStart[k + 1]), likewise the compact ones; the counts
+/// are summed over its completed poses.
+struct WorkerOutput {
+    std::vector<CandidateResult> candidates;
+    std::vector<CompactCandidate> compact;
+    std::vector<std::size_t> candidateStart{0}, compactStart{0};
+    std::array<long long, kRejectionCount> rejections{};
+    long long evaluations = 0, ikSolves = 0, qualityEvaluations = 0;
+    bool pruned = false;
+
+    /// Appends a pose's output; returns its k.
+    std::size_t add(PoseOutput& o)
+    {
+        std::move(o.candidates.begin(), o.candidates.end(), std::back_inserter(candidates));
+        compact.insert(compact.end(), o.compact.begin(), o.compact.end());
+        candidateStart.push_back(candidates.size());
+        compactStart.push_back(compact.size());
+        for (std::size_t r = 0; r < kRejectionCount; ++r)
+            rejections[r] += o.rejections[r];
+        evaluations += o.evaluations;
+        ikSolves += o.ikSolves;
+        qualityEvaluations += o.qualityEvaluations;
+        pruned = pruned || o.pruned;
+        return candidateStart.size() - 2;
+    }
 };
 
 class ProgressThrottle {
@@ -479,7 +523,7 @@ public:
 
     void evaluatePose(PoseOutput& out)
     {
-        StartPoseResult& pose = out.pose;
+        StartPoseResult& pose = *out.pose;
         std::string palmDetail;
         const int palmVia = palmCollisionVia(m_setup, pose.X_HO, &palmDetail);
         pose.evaluated = true;
@@ -492,7 +536,7 @@ public:
 private:
     void evaluateGiven(PoseOutput& out, int palmVia, const std::string& palmDetail)
     {
-        StartPoseResult& pose = out.pose;
+        StartPoseResult& pose = *out.pose;
         const std::size_t n = m_setup.fingers.size();
         std::vector<char> reach(n, 0), feas(n, 0);
         for (std::size_t g = 0; g < m_given.size(); ++g) {
@@ -536,16 +580,17 @@ private:
     /// run's counts, so that a partial result describes exactly its evaluated poses.
     static void discard(PoseOutput& out)
     {
-        const StartPoseResult& sampled = out.pose;
+        StartPoseResult* const sampled = out.pose;
         StartPoseResult blank;
-        blank.index = sampled.index;
-        blank.X_HO = sampled.X_HO;
-        blank.position = sampled.position;
-        blank.rpy = sampled.rpy;
-        blank.gridIndex = sampled.gridIndex;
-        blank.orientationIndex = sampled.orientationIndex;
-        out = PoseOutput{};
-        out.pose = std::move(blank);
+        blank.index = sampled->index;
+        blank.X_HO = sampled->X_HO;
+        blank.position = sampled->position;
+        blank.rpy = sampled->rpy;
+        blank.gridIndex = sampled->gridIndex;
+        blank.orientationIndex = sampled->orientationIndex;
+        out.clear();
+        out.pose = sampled;
+        *sampled = std::move(blank);
     }
 
     void classify(StartPoseResult& pose, int palmVia, const std::vector<char>& reach, const std::vector<char>& feas)
@@ -564,7 +609,7 @@ private:
 
     void evaluateEnumerated(PoseOutput& out, int palmVia, const std::string& palmDetail)
     {
-        StartPoseResult& pose = out.pose;
+        StartPoseResult& pose = *out.pose;
         const std::size_t n = m_setup.fingers.size();
         const PointShell& shell = m_loaded.object->shell();
         std::vector<char> reach(n, 0), feas(n, 0);
@@ -807,19 +852,21 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
     result.totalStartPoses = static_cast<long long>(all.size());
     if (options.shardCount > 1)
         result.shard = fmt::format("{}/{}", options.shardIndex + 1, options.shardCount);
-    std::vector<PoseOutput> outputs;
-    outputs.reserve(all.size() / static_cast<std::size_t>(options.shardCount) + 1);
-    for (StartPoseResult& p : all)
-        if (p.index % options.shardCount == options.shardIndex) {
-            PoseOutput o;
-            o.pose = std::move(p);
-            outputs.push_back(std::move(o));
-        }
+    // The poses are evaluated in place.
+    if (options.shardCount > 1) {
+        result.poses.reserve(all.size() / static_cast<std::size_t>(options.shardCount) + 1);
+        for (StartPoseResult& p : all)
+            if (p.index % options.shardCount == options.shardIndex)
+                result.poses.push_back(std::move(p));
+    } else {
+        result.poses = std::move(all);
+    }
+    const std::size_t poseCount = result.poses.size();
 
     int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-    threads = std::clamp(threads, 1, std::max<int>(1, static_cast<int>(outputs.size())));
+    threads = std::clamp(threads, 1, std::max<int>(1, static_cast<int>(poseCount)));
     result.threads = threads;
-    ProgressThrottle throttle(progress, static_cast<long long>(outputs.size()));
+    ProgressThrottle throttle(progress, static_cast<long long>(poseCount));
     // One planner (evaluation setup, collision model, caches) per worker, kept for the details.
     std::vector<std::unique_ptr<FastPlanner>> planners(static_cast<std::size_t>(threads));
     auto plannerOf = [&](int t) -> FastPlanner& {
@@ -828,14 +875,26 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
             planner = std::make_unique<FastPlanner>(loaded, maps, options, stop);
         return *planner;
     };
+    std::vector<WorkerOutput> made(static_cast<std::size_t>(threads));
+    // Which worker evaluated each pose, and as its how-manieth: to gather in pose order.
+    struct Owner {
+        int worker = -1;
+        std::size_t k = 0;
+    };
+    std::vector<Owner> owners(poseCount);
     std::atomic<std::size_t> next{0};
     auto work = [&](int t) {
         FastPlanner& planner = plannerOf(t);
+        WorkerOutput& mine = made[static_cast<std::size_t>(t)];
+        PoseOutput scratch;
         for (;;) {
             const std::size_t i = next.fetch_add(1);
-            if (i >= outputs.size() || stop.stopRequested())
+            if (i >= poseCount || stop.stopRequested())
                 return;
-            planner.evaluatePose(outputs[i]);
+            scratch.clear();
+            scratch.pose = &result.poses[i];
+            planner.evaluatePose(scratch);
+            owners[i] = {t, mine.add(scratch)};
             throttle.step();
         }
     };
@@ -845,40 +904,45 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
     // Gather in pose order, so the result does not depend on the thread count.
     std::vector<CandidateResult> candidates;
     std::size_t candidateCount = 0;
-    for (const PoseOutput& o : outputs)
-        candidateCount += o.candidates.size() + o.compact.size();
+    for (const WorkerOutput& w : made)
+        candidateCount += w.candidates.size() + w.compact.size();
     candidates.reserve(candidateCount);
     // The shell points of each enumerated candidate (none for a given grasp's).
     std::vector<std::array<int, kMaxEnumeratedFingers>> shells;
     shells.reserve(candidateCount);
-    result.poses.reserve(outputs.size());
     bool pruned = false;
-    for (PoseOutput& o : outputs) {
+    for (WorkerOutput& w : made) {
         for (std::size_t k = 0; k < kRejectionCount; ++k)
-            result.rejections[k] += o.rejections[k];
-        result.evaluations += o.evaluations;
-        result.ikSolves += o.ikSolves;
-        result.qualityEvaluations += o.qualityEvaluations;
-        pruned = pruned || o.pruned;
-        for (CandidateResult& c : o.candidates) {
-            candidates.push_back(std::move(c));
+            result.rejections[k] += w.rejections[k];
+        result.evaluations += w.evaluations;
+        result.ikSolves += w.ikSolves;
+        result.qualityEvaluations += w.qualityEvaluations;
+        pruned = pruned || w.pruned;
+    }
+    for (std::size_t p = 0; p < poseCount; ++p) {
+        const Owner& owner = owners[p];
+        if (owner.worker < 0)
+            continue; // never reached
+        WorkerOutput& w = made[static_cast<std::size_t>(owner.worker)];
+        for (std::size_t c = w.candidateStart[owner.k]; c < w.candidateStart[owner.k + 1]; ++c) {
+            candidates.push_back(std::move(w.candidates[c]));
             shells.emplace_back();
         }
         // Enumerated candidates get their contacts and name once ranked, and only if kept.
-        for (const CompactCandidate& cc : o.compact) {
-            CandidateResult c;
-            c.startPose = o.pose.index;
-            c.qualityEpsilon = cc.qualityEpsilon;
-            c.parts = cc.parts;
-            c.penaltyWithoutFc = cc.penaltyWithoutFc;
-            candidates.push_back(std::move(c));
+        for (std::size_t c = w.compactStart[owner.k]; c < w.compactStart[owner.k + 1]; ++c) {
+            const CompactCandidate& cc = w.compact[c];
+            CandidateResult r;
+            r.startPose = result.poses[p].index;
+            r.qualityEpsilon = cc.qualityEpsilon;
+            r.parts = cc.parts;
+            r.penaltyWithoutFc = cc.penaltyWithoutFc;
+            candidates.push_back(std::move(r));
             shells.push_back(cc.shell);
         }
-        result.poses.push_back(std::move(o.pose));
     }
     // Candidates refer to poses by their position in result.poses.
     // (Poses are sampled with indices 0…N−1; a shard holds every shardCount-th from shardIndex.)
-    std::vector<int> position(all.size(), -1);
+    std::vector<int> position(static_cast<std::size_t>(result.totalStartPoses), -1);
     for (std::size_t p = 0; p < result.poses.size(); ++p)
         position[static_cast<std::size_t>(result.poses[p].index)] = static_cast<int>(p);
     for (CandidateResult& c : candidates)
