@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The reliability checks CI runs after the test suite (docs/reliability.md):
 #   asan  the asan preset (AddressSanitizer + UBSan at -O1) built without the GUI and its tests run
-#         (CI_CHECKS_ASAN_GUI=1: with the GUI and its tests too, which roughly doubles the time)
+#   asan-gui  the same with the GUI, in build/asan-gui, and the widget tests run (the two that
+#         render through Mesa without leak checking: its driver is unloaded before LeakSanitizer
+#         reports, so its allocations cannot be told from ours)
 #   tsan  a ThreadSanitizer build of the core, running the planning, map and fault tests
 #   fuzz  each fuzz target for a short while from its checked-in corpus
 #   tidy  clang-tidy (bugprone-*, performance-*) on core/
@@ -15,7 +17,7 @@ cd "$root"
 export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1
 jobs=$(nproc)
 steps=("$@")
-[ ${#steps[@]} -eq 0 ] && steps=(asan tsan fuzz tidy)
+[ ${#steps[@]} -eq 0 ] && steps=(asan asan-gui tsan fuzz tidy)
 fuzz_seconds=${FUZZ_SECONDS:-45}
 logs="$root/build/ci-checks"
 mkdir -p "$logs"
@@ -24,7 +26,7 @@ failed=0
 
 note() { printf '\n=== %s\n' "$*"; }
 record() { # step status seconds detail
-    summary+=("$(printf '%-5s %-4s %5ss  %s' "$1" "$2" "$3" "$4")")
+    summary+=("$(printf '%-8s %-4s %5ss  %s' "$1" "$2" "$3" "$4")")
     [ "$2" = PASS ] || failed=1
 }
 
@@ -58,19 +60,37 @@ ctest_detail() { # log -> "N tests, M failed"
     echo "${line:-no ctest summary}"
 }
 
+asan_env() { # command...: runs it with the sanitizer settings of the asan steps
+    QTEST_FUNCTION_TIMEOUT=2400000 \
+    ASAN_OPTIONS="detect_leaks=${ASAN_LEAKS:-1}:strict_string_checks=1:detect_stack_use_after_return=1:suppressions=$root/fuzz/asan.supp" \
+    LSAN_OPTIONS="suppressions=$lsan_supp:print_suppressions=0" \
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+        "$@"
+}
+
 step_asan() {
     local log="$logs/asan.log"
-    local gui=OFF
-    [ "${CI_CHECKS_ASAN_GUI:-0}" = 1 ] && gui=ON
-    note "asan: asan preset (ASan + UBSan at -O1, GUI $gui), build and test suite; log $log"
+    note "asan: asan preset (ASan + UBSan at -O1, without the GUI), build and test suite; log $log"
     {
-        cmake --preset asan -DDEXPLAN_BUILD_GUI=$gui &&
+        cmake --preset asan -DDEXPLAN_BUILD_GUI=OFF &&
         cmake --build --preset asan -j "$jobs" &&
         scale_timeouts "$root/build/asan" 8 &&
-        QTEST_FUNCTION_TIMEOUT=2400000 ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1 \
-        LSAN_OPTIONS="suppressions=$lsan_supp:print_suppressions=0" \
-        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-            ctest --preset asan -j "$jobs"
+        asan_env ctest --preset asan -j "$jobs"
+    } >"$log" 2>&1
+    local rc=$?
+    tail -25 "$log"
+    return $rc
+}
+
+step_asan-gui() {
+    local log="$logs/asan-gui.log" dir="$root/build/asan-gui" gl='^(tst_viewport|tst_main_window)$'
+    note "asan-gui: asan preset with the GUI, the widget tests; log $log"
+    {
+        cmake --preset asan -B "$dir" -DDEXPLAN_BUILD_GUI=ON &&
+        cmake --build "$dir" -j "$jobs" &&
+        scale_timeouts "$dir" 8 &&
+        asan_env ctest --test-dir "$dir" -L widgets -E "$gl" -j "$jobs" --output-on-failure &&
+        ASAN_LEAKS=0 asan_env ctest --test-dir "$dir" -L widgets -R "$gl" -j "$jobs" --output-on-failure
     } >"$log" 2>&1
     local rc=$?
     tail -25 "$log"
@@ -131,6 +151,7 @@ step_tidy() {
 step_detail() { # step -> one line for the summary
     case $1 in
         asan) ctest_detail "$logs/asan.log" ;;
+        asan-gui) echo "$(grep -cE 'Test +#[0-9]+: .* Passed' "$logs/asan-gui.log" 2>/dev/null) widget tests passed" ;;
         tsan) ctest_detail "$logs/tsan.log" ;;
         fuzz) echo "$(grep -c 'nothing found' "$logs/fuzz.log" 2>/dev/null) of 5 targets found nothing" ;;
         tidy) echo "$(grep -cE '^/.*: (warning|error): ' "$logs/tidy.log" 2>/dev/null) findings" ;;
@@ -139,8 +160,8 @@ step_detail() { # step -> one line for the summary
 
 for s in "${steps[@]}"; do
     case $s in
-        asan | tsan | fuzz | tidy) ;;
-        *) echo "ci-checks: unknown step $s (asan, tsan, fuzz, tidy)" >&2; exit 2 ;;
+        asan | asan-gui | tsan | fuzz | tidy) ;;
+        *) echo "ci-checks: unknown step $s (asan, asan-gui, tsan, fuzz, tidy)" >&2; exit 2 ;;
     esac
     start=$(date +%s)
     "step_$s"

@@ -92,6 +92,14 @@ TaskPanel::TaskPanel(TaskDocument* document, QWidget* parent) : QWidget(parent),
 
 // --- building ----------------------------------------------------------------------------------
 
+TaskPanel::~TaskPanel()
+{
+    // Destroying a window closes it, which takes the focus out of a line edit: its editingFinished
+    // would then reach commitInfo on a panel already destroyed down to its QWidget part.
+    m_name->disconnect(this);
+    m_description->disconnect(this);
+}
+
 QWidget* TaskPanel::buildTaskGroup()
 {
     auto* group = new QGroupBox(tr("General"));

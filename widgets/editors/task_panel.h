@@ -30,6 +30,7 @@ class TaskPanel : public QWidget {
     Q_OBJECT
 public:
     explicit TaskPanel(TaskDocument* document, QWidget* parent = nullptr);
+    ~TaskPanel() override;
 
     /// The grasp selected in the grasp list, -1 if none.
     int currentGrasp() const;
