@@ -123,7 +123,8 @@ struct HandCollisionModel::Impl {
     std::vector<int> palmBodies;
     std::vector<char> disabled;                 // bodies × bodies, 1 for a pair never checked
     std::size_t disabledPairs = 0;
-    bool isDisabled(int a, int b) const { return disabled[static_cast<std::size_t>(a) * bodies.size() + static_cast<std::size_t>(b)] != 0; }
+    std::size_t pair(int a, int b) const { return static_cast<std::size_t>(a) * bodies.size() + static_cast<std::size_t>(b); }
+    bool isDisabled(int a, int b) const { return disabled[pair(a, b)] != 0; }
 };
 
 HandCollisionModel::HandCollisionModel()
@@ -193,8 +194,8 @@ HandCollisionModel HandCollisionModel::build(const HandModel& hand)
                         for (const Part& pb : b.parts)
                             touching = touching || collide(pa, Xa, pb, Xb);
                     if (touching) {
-                        d.disabled[static_cast<std::size_t>(ia) * d.bodies.size() + static_cast<std::size_t>(ib)] = 1;
-                        d.disabled[static_cast<std::size_t>(ib) * d.bodies.size() + static_cast<std::size_t>(ia)] = 1;
+                        d.disabled[d.pair(ia, ib)] = 1;
+                        d.disabled[d.pair(ib, ia)] = 1;
                         ++d.disabledPairs;
                     }
                 }

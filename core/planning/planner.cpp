@@ -334,6 +334,17 @@ std::string enumeratedName(const EvaluationSetup& setup, const std::vector<Grasp
     return name;
 }
 
+GraspContact shellContact(const EvaluationSetup& setup, std::size_t slot, int k)
+{
+    const PointShell& shell = setup.loaded->object->shell();
+    GraspContact gc;
+    gc.finger = setup.fingerIndices[slot];
+    gc.shellIndex = k;
+    gc.p_O = shell.points[static_cast<std::size_t>(k)];
+    gc.n_O = shell.normals[static_cast<std::size_t>(k)];
+    return gc;
+}
+
 void fillParameters(const EvaluationSetup& setup, const LoadedTask& loaded, PlanResult& r)
 {
     const Task& task = *loaded.task;
@@ -362,6 +373,7 @@ bool furtherThan(const CandidateResult& a, int via, Rejection reason)
 namespace {
 
 using detail::enumeratedName;
+using detail::shellContact;
 using detail::quality;
 
 /// A valid enumerated candidate, kept compactly until the run's max Q is known.
@@ -382,8 +394,24 @@ struct ArrayHash {
     }
 };
 
+/// The run's counts, per pose and summed.
+struct SearchCounts {
+    std::array<long long, kRejectionCount> rejections{};
+    long long evaluations = 0, ikSolves = 0, qualityEvaluations = 0;
+    bool pruned = false;
+    void add(const SearchCounts& o)
+    {
+        for (std::size_t r = 0; r < kRejectionCount; ++r)
+            rejections[r] += o.rejections[r];
+        evaluations += o.evaluations;
+        ikSolves += o.ikSolves;
+        qualityEvaluations += o.qualityEvaluations;
+        pruned = pruned || o.pruned;
+    }
+};
+
 /// What a worker makes of one pose (reused from pose to pose); the pose itself is evaluated in place.
-struct PoseOutput {
+struct PoseOutput : SearchCounts {
     StartPoseResult* pose = nullptr;
     std::vector<CandidateResult> candidates;  // given grasps: all; enumerated: none (see compact)
     std::vector<CompactCandidate> compact;     // enumerated: valid ones (possibly pruned)
@@ -403,9 +431,6 @@ struct PoseOutput {
         furthest.detail = c.detail;
         hasFurthest = true;
     }
-    std::array<long long, kRejectionCount> rejections{};
-    long long evaluations = 0, ikSolves = 0, qualityEvaluations = 0;
-    bool pruned = false;
 
     /// Ready for the next pose, keeping the storage.
     void clear()
@@ -417,22 +442,17 @@ struct PoseOutput {
         furthest.rejectedAtVia = -1;
         furthest.detail.clear();
         hasFurthest = false;
-        rejections.fill(0);
-        evaluations = ikSolves = qualityEvaluations = 0;
-        pruned = false;
+        static_cast<SearchCounts&>(*this) = SearchCounts{};
     }
 };
 
 /// Everything a worker made, pose after pose: the candidates of its k-th pose are
 /// candidates[candidateStart[k], candidateStart[k + 1]), likewise the compact ones; the counts
 /// are summed over its completed poses.
-struct WorkerOutput {
+struct WorkerOutput : SearchCounts {
     std::vector<CandidateResult> candidates;
     std::vector<CompactCandidate> compact;
     std::vector<std::size_t> candidateStart{0}, compactStart{0};
-    std::array<long long, kRejectionCount> rejections{};
-    long long evaluations = 0, ikSolves = 0, qualityEvaluations = 0;
-    bool pruned = false;
 
     /// Appends a pose's output; returns its k.
     std::size_t add(PoseOutput& o)
@@ -441,12 +461,7 @@ struct WorkerOutput {
         compact.insert(compact.end(), o.compact.begin(), o.compact.end());
         candidateStart.push_back(candidates.size());
         compactStart.push_back(compact.size());
-        for (std::size_t r = 0; r < kRejectionCount; ++r)
-            rejections[r] += o.rejections[r];
-        evaluations += o.evaluations;
-        ikSolves += o.ikSolves;
-        qualityEvaluations += o.qualityEvaluations;
-        pruned = pruned || o.pruned;
+        SearchCounts::add(o);
         return candidateStart.size() - 2;
     }
 };
@@ -685,11 +700,7 @@ private:
             for (std::size_t i = 0; i < n; ++i) {
                 const int k = points[i][idx[i]];
                 key[i] = k;
-                GraspContact& gc = c.contacts[i];
-                gc.finger = m_setup.fingerIndices[i];
-                gc.shellIndex = k;
-                gc.p_O = shell.points[static_cast<std::size_t>(k)];
-                gc.n_O = shell.normals[static_cast<std::size_t>(k)];
+                c.contacts[i] = shellContact(m_setup, i, k);
                 ptrs[i] = &tracks[i][idx[i]];
             }
             // Finger–finger collision at the start is checked first (it precedes force closure,
@@ -910,15 +921,15 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
     // The shell points of each enumerated candidate (none for a given grasp's).
     std::vector<std::array<int, kMaxEnumeratedFingers>> shells;
     shells.reserve(candidateCount);
-    bool pruned = false;
-    for (WorkerOutput& w : made) {
-        for (std::size_t k = 0; k < kRejectionCount; ++k)
-            result.rejections[k] += w.rejections[k];
-        result.evaluations += w.evaluations;
-        result.ikSolves += w.ikSolves;
-        result.qualityEvaluations += w.qualityEvaluations;
-        pruned = pruned || w.pruned;
-    }
+    SearchCounts total;
+    for (const WorkerOutput& w : made)
+        total.add(w);
+    for (std::size_t k = 0; k < kRejectionCount; ++k)
+        result.rejections[k] += total.rejections[k];
+    result.evaluations += total.evaluations;
+    result.ikSolves += total.ikSolves;
+    result.qualityEvaluations += total.qualityEvaluations;
+    const bool pruned = total.pruned;
     for (std::size_t p = 0; p < poseCount; ++p) {
         const Owner& owner = owners[p];
         if (owner.worker < 0)
@@ -955,18 +966,11 @@ Expected<PlanResult> plan(const LoadedTask& loaded, const HandMaps& maps, const 
     std::vector<int> keptFrom;
     detail::finish(setup.viaCount(), candidates, result, topK, keepAll, options.shardCount > 1, &keptFrom);
     if (prototype.enumerates()) {
-        const PointShell& shell = loaded.object->shell();
         for (std::size_t k = 0; k < keptFrom.size(); ++k) {
             CandidateResult& c = result.candidates[k];
             const auto& key = shells[static_cast<std::size_t>(keptFrom[k])];
-            for (std::size_t i = 0; i < setup.fingers.size(); ++i) {
-                GraspContact gc;
-                gc.finger = setup.fingerIndices[i];
-                gc.shellIndex = key[i];
-                gc.p_O = shell.points[static_cast<std::size_t>(key[i])];
-                gc.n_O = shell.normals[static_cast<std::size_t>(key[i])];
-                c.contacts.push_back(gc);
-            }
+            for (std::size_t i = 0; i < setup.fingers.size(); ++i)
+                c.contacts.push_back(shellContact(setup, i, key[i]));
             c.name = enumeratedName(setup, c.contacts);
         }
     }

@@ -15,6 +15,8 @@ namespace detail {
 std::vector<std::vector<GraspContact>> givenGraspContacts(const LoadedTask& loaded);
 double quality(const EvaluationSetup& setup, const std::vector<GraspContact>& contacts);
 std::string enumeratedName(const EvaluationSetup& setup, const std::vector<GraspContact>& contacts);
+/// The contact of the used finger in slot `slot` at the object's shell point k.
+GraspContact shellContact(const EvaluationSetup& setup, std::size_t slot, int k);
 void fillParameters(const EvaluationSetup& setup, const LoadedTask& loaded, PlanResult& result);
 bool furtherThan(const CandidateResult& a, int via, Rejection reason);
 /// max Q over the valid candidates, the fc parts, best per pose, and the kept ranked candidates.

@@ -73,13 +73,8 @@ Expected<PlanResult> planReference(const LoadedTask& loaded, const HandMaps& map
                     any = any && !psiFeas[i].empty();
                 while (any) {
                     std::vector<GraspContact> g(n);
-                    for (std::size_t i = 0; i < n; ++i) {
-                        const int k = psiFeas[i][idx[i]];
-                        g[i].finger = setup.fingerIndices[i];
-                        g[i].shellIndex = k;
-                        g[i].p_O = shell.points[static_cast<std::size_t>(k)];
-                        g[i].n_O = shell.normals[static_cast<std::size_t>(k)];
-                    }
+                    for (std::size_t i = 0; i < n; ++i)
+                        g[i] = detail::shellContact(setup, i, psiFeas[i][idx[i]]);
                     grasps.push_back(std::move(g));
                     std::size_t i = n;
                     bool done = true;
